@@ -1,0 +1,60 @@
+//! `hensel-lab expand`: the expanded canonical form of an expression in a chosen field.
+
+use super::FieldSpec;
+use crate::error::Result;
+use crate::poly::{ParseOptions, Vars, parse_with};
+use serde_json::json;
+
+/// Arguments of `expand`.
+#[derive(Clone, Debug)]
+pub struct ExpandArgs {
+    /// The expression text.
+    pub text: String,
+    /// The target field.
+    pub field: FieldSpec,
+    /// A fixed variable order (`None`: sorted names).
+    pub vars: Option<Vec<String>>,
+}
+
+/// Expands exactly over Q, rounds each coefficient once into the field, and returns the
+/// printed polynomial and the JSON object `{"field", "poly", "vars", "terms", "accuracy"}`.
+///
+/// ```
+/// use hensel_lab::cli::{expand, ExpandArgs, FieldSpec};
+/// let (text, json) = expand(&ExpandArgs {
+///     text: "(x + 1/3)^2".into(), field: FieldSpec::Q, vars: None,
+/// }).unwrap();
+/// assert_eq!(text, "x^2 + 2/3*x + 1/9");
+/// assert_eq!(json["poly"], "x^2 + 2/3*x + 1/9");
+/// ```
+///
+/// # Errors
+/// Parse errors (with position), unknown variables, coefficients not representable in the
+/// field.
+pub fn expand(args: &ExpandArgs) -> Result<(String, serde_json::Value)> {
+    let options = ParseOptions {
+        vars: args.vars.as_ref().map(Vars::new).transpose()?,
+        imaginary_unit: args.field.is_complex().then(|| "I".to_string()),
+    };
+    let (text, vars, terms) = crate::with_field!(args.field, f => {
+        let p = parse_with(&args.text, &f, &options)?;
+        (p.to_string(), p.vars().names().to_vec(), p.len())
+    });
+    let accuracy = match args.field.precision_bits() {
+        None => json!({"exact": true}),
+        Some(bits) => json!({
+            "exact": false,
+            "precision_bits": bits,
+            "relative_error_bound": args.field.unit_roundoff().to_string(),
+            "method": "exact expansion over Q, then each coefficient rounded once to nearest",
+        }),
+    };
+    let value = json!({
+        "field": args.field.to_string(),
+        "poly": text,
+        "vars": vars,
+        "terms": terms,
+        "accuracy": accuracy,
+    });
+    Ok((text, value))
+}

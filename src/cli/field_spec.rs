@@ -1,0 +1,131 @@
+//! `--field` values: `q`, `q-num`, `f64`, `mpfr:BITS`, `complex-f64`, `complex-mpfr:BITS`.
+
+use crate::domain::{Magnitude, MpfrField};
+use crate::error::{Error, Result};
+use std::fmt;
+use std::str::FromStr;
+
+/// A coefficient field chosen on the command line.
+///
+/// ```
+/// use hensel_lab::cli::FieldSpec;
+/// let f: FieldSpec = "mpfr:200".parse().unwrap();
+/// assert_eq!(f, FieldSpec::Mpfr(200));
+/// assert_eq!(f.to_string(), "mpfr:200");
+/// assert!("mpfr:1".parse::<FieldSpec>().is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FieldSpec {
+    /// Exact rationals on GMP.
+    Q,
+    /// Exact rationals on num-rational (the pure-Rust oracle).
+    QNum,
+    /// IEEE double precision.
+    F64,
+    /// MPFR with the given number of bits.
+    Mpfr(u32),
+    /// Complex numbers with f64 parts.
+    ComplexF64,
+    /// Complex numbers with MPFR parts of the given number of bits.
+    ComplexMpfr(u32),
+}
+
+impl FieldSpec {
+    /// Mantissa bits (`None` for exact fields).
+    pub fn precision_bits(&self) -> Option<u32> {
+        match self {
+            FieldSpec::Q | FieldSpec::QNum => None,
+            FieldSpec::F64 | FieldSpec::ComplexF64 => Some(53),
+            FieldSpec::Mpfr(p) | FieldSpec::ComplexMpfr(p) => Some(*p),
+        }
+    }
+
+    /// The unit roundoff `2^-p` (zero for exact fields).
+    pub fn unit_roundoff(&self) -> Magnitude {
+        self.precision_bits()
+            .map_or(Magnitude::ZERO, |p| Magnitude::pow2(-(p as i64)))
+    }
+
+    /// True for the complex fields.
+    pub fn is_complex(&self) -> bool {
+        matches!(self, FieldSpec::ComplexF64 | FieldSpec::ComplexMpfr(_))
+    }
+}
+
+impl FromStr for FieldSpec {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        let bits = |t: &str, name: &str| -> Result<u32> {
+            let p: u32 = t.parse().map_err(|_| {
+                Error::invalid(format!(
+                    "'{s}': the precision after '{name}:' must be a whole number of bits"
+                ))
+            })?;
+            MpfrField::try_new(p)?;
+            Ok(p)
+        };
+        match s {
+            "q" | "Q" => Ok(FieldSpec::Q),
+            "q-num" => Ok(FieldSpec::QNum),
+            "f64" => Ok(FieldSpec::F64),
+            "complex-f64" => Ok(FieldSpec::ComplexF64),
+            _ => {
+                if let Some(t) = s.strip_prefix("mpfr:") {
+                    Ok(FieldSpec::Mpfr(bits(t, "mpfr")?))
+                } else if let Some(t) = s.strip_prefix("complex-mpfr:") {
+                    Ok(FieldSpec::ComplexMpfr(bits(t, "complex-mpfr")?))
+                } else {
+                    Err(Error::invalid(format!(
+                        "unknown field '{s}' (expected q, q-num, f64, mpfr:BITS, complex-f64 or complex-mpfr:BITS)"
+                    )))
+                }
+            }
+        }
+    }
+}
+
+impl fmt::Display for FieldSpec {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FieldSpec::Q => write!(f, "q"),
+            FieldSpec::QNum => write!(f, "q-num"),
+            FieldSpec::F64 => write!(f, "f64"),
+            FieldSpec::Mpfr(p) => write!(f, "mpfr:{p}"),
+            FieldSpec::ComplexF64 => write!(f, "complex-f64"),
+            FieldSpec::ComplexMpfr(p) => write!(f, "complex-mpfr:{p}"),
+        }
+    }
+}
+
+/// Runs `$body` with `$f` bound to the field object that `$spec` names.
+#[macro_export]
+macro_rules! with_field {
+    ($spec:expr, $f:ident => $body:expr) => {
+        match $spec {
+            $crate::cli::FieldSpec::Q => {
+                let $f = $crate::domain::RationalField;
+                $body
+            }
+            $crate::cli::FieldSpec::QNum => {
+                let $f = $crate::domain::BigRationalField;
+                $body
+            }
+            $crate::cli::FieldSpec::F64 => {
+                let $f = $crate::domain::F64Field;
+                $body
+            }
+            $crate::cli::FieldSpec::Mpfr(p) => {
+                let $f = $crate::domain::MpfrField::new(p);
+                $body
+            }
+            $crate::cli::FieldSpec::ComplexF64 => {
+                let $f = $crate::domain::ComplexF64Field;
+                $body
+            }
+            $crate::cli::FieldSpec::ComplexMpfr(p) => {
+                let $f = $crate::domain::ComplexMpfrField::new(p);
+                $body
+            }
+        }
+    };
+}

@@ -1,0 +1,55 @@
+//! The command-line layer as library code: field specifications, input reading and the
+//! output conventions every subcommand follows (`--json` prints one JSON object; numbers that
+//! may exceed f64 are strings). `src/main.rs` only parses arguments and calls these.
+
+mod expand;
+mod field_spec;
+
+pub use expand::{ExpandArgs, expand};
+pub use field_spec::FieldSpec;
+
+use crate::error::{Error, Result};
+use std::path::Path;
+
+/// Exit code for bad input (malformed expression, unknown field, unreadable file).
+pub const EXIT_BAD_INPUT: i32 = 2;
+/// Exit code for a failure that is not the input's fault.
+pub const EXIT_FAILURE: i32 = 1;
+
+/// The exit code an error maps to.
+pub fn exit_code(e: &Error) -> i32 {
+    match e {
+        Error::Parse { .. }
+        | Error::InvalidInput(_)
+        | Error::Io { .. }
+        | Error::NotRepresentable(_)
+        | Error::DivisionByZero(_) => EXIT_BAD_INPUT,
+        _ => EXIT_FAILURE,
+    }
+}
+
+/// Reads an input file whole, naming the file in the error.
+///
+/// # Errors
+/// [`Error::Io`] with the path.
+pub fn read_input(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+/// The expression text from either a positional argument or `--file`.
+///
+/// # Errors
+/// When both or neither are given, or the file cannot be read.
+pub fn expression_source(expr: Option<&str>, file: Option<&Path>) -> Result<String> {
+    match (expr, file) {
+        (Some(e), None) => Ok(e.to_string()),
+        (None, Some(f)) => read_input(f),
+        (Some(_), Some(_)) => Err(Error::invalid("give either EXPR or --file, not both")),
+        (None, None) => Err(Error::invalid(
+            "an expression is required (EXPR or --file F)",
+        )),
+    }
+}

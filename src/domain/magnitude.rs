@@ -1,0 +1,308 @@
+//! [`Magnitude`]: a non-negative real with an unbounded exponent, used for sizes of
+//! coefficients, norms and thresholds.
+//!
+//! Zero tests and norms must work for MPFR values far outside the f64 range (1e-400 is an
+//! ordinary number at 1000 bits), so magnitudes are kept as `m · 2^e` with an f64 mantissa
+//! `0.5 ≤ m < 1` and an `i64` exponent. The arithmetic on magnitudes is approximate (about
+//! 53 bits): they steer decisions and report sizes, they never enter an exact result.
+
+use std::cmp::Ordering;
+use std::fmt;
+
+/// A non-negative real number `m · 2^e` (or zero, or infinity) of about 53 bits.
+///
+/// ```
+/// use hensel_lab::domain::Magnitude;
+/// let a = Magnitude::from_f64(3.0);
+/// let b = Magnitude::from_f64(1e-300) * Magnitude::from_f64(1e-300);
+/// assert!(b < a);
+/// assert!((b.log10() + 600.0).abs() < 1e-9);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Magnitude {
+    /// Mantissa in [0.5, 1), or 0 for zero, or +inf for infinity.
+    mant: f64,
+    exp: i64,
+}
+
+impl Magnitude {
+    /// The magnitude zero.
+    pub const ZERO: Magnitude = Magnitude { mant: 0.0, exp: 0 };
+    /// The magnitude one.
+    pub const ONE: Magnitude = Magnitude { mant: 0.5, exp: 1 };
+    /// An infinite magnitude (for NaN and infinite values: never "negligible").
+    pub const INFINITY: Magnitude = Magnitude {
+        mant: f64::INFINITY,
+        exp: 0,
+    };
+
+    /// `|x|` for an f64 (NaN gives infinity).
+    pub fn from_f64(x: f64) -> Magnitude {
+        let x = x.abs();
+        if x == 0.0 {
+            return Magnitude::ZERO;
+        }
+        if !x.is_finite() {
+            return Magnitude::INFINITY;
+        }
+        let (m, e) = frexp(x);
+        Magnitude { mant: m, exp: e }
+    }
+
+    /// `m · 2^e` from a mantissa of any size and an exponent.
+    pub fn from_parts(m: f64, e: i64) -> Magnitude {
+        let base = Magnitude::from_f64(m);
+        if base.is_zero() || base.is_infinite() {
+            return base;
+        }
+        Magnitude {
+            mant: base.mant,
+            exp: base.exp.saturating_add(e),
+        }
+    }
+
+    /// `2^e`.
+    pub fn pow2(e: i64) -> Magnitude {
+        Magnitude {
+            mant: 0.5,
+            exp: e + 1,
+        }
+    }
+
+    /// `|x|` of an MPFR value (NaN and infinities give infinity).
+    pub fn from_float(x: &rug::Float) -> Magnitude {
+        if x.is_zero() {
+            return Magnitude::ZERO;
+        }
+        if !x.is_finite() {
+            return Magnitude::INFINITY;
+        }
+        let (m, e) = x.to_f64_exp();
+        Magnitude::from_parts(m, e as i64)
+    }
+
+    /// `|q|` of a rational, rounded to about 53 bits.
+    pub fn from_rational(q: &rug::Rational) -> Magnitude {
+        if *q.numer() == 0 {
+            return Magnitude::ZERO;
+        }
+        // numerator and denominator separately: exact exponents, no overflow
+        let (nm, ne) = integer_mant_exp(q.numer());
+        let (dm, de) = integer_mant_exp(q.denom());
+        Magnitude::from_parts(nm / dm, ne - de)
+    }
+
+    /// True for zero.
+    pub fn is_zero(&self) -> bool {
+        self.mant == 0.0
+    }
+
+    /// True for infinity.
+    pub fn is_infinite(&self) -> bool {
+        self.mant.is_infinite()
+    }
+
+    /// log2 of the value (−inf for zero).
+    pub fn log2(&self) -> f64 {
+        if self.is_zero() {
+            f64::NEG_INFINITY
+        } else if self.is_infinite() {
+            f64::INFINITY
+        } else {
+            self.mant.log2() + self.exp as f64
+        }
+    }
+
+    /// log10 of the value (−inf for zero).
+    pub fn log10(&self) -> f64 {
+        self.log2() * std::f64::consts::LOG10_2
+    }
+
+    /// The value as an f64 (0 on underflow, inf on overflow).
+    pub fn to_f64(&self) -> f64 {
+        if self.is_zero() || self.is_infinite() {
+            return self.mant;
+        }
+        if self.exp > 1100 {
+            return f64::INFINITY;
+        }
+        if self.exp < -1100 {
+            return 0.0;
+        }
+        self.mant * 2f64.powi(self.exp as i32)
+    }
+
+    /// The larger of two magnitudes.
+    pub fn max(self, other: Magnitude) -> Magnitude {
+        if self >= other { self } else { other }
+    }
+
+    /// The smaller of two magnitudes.
+    pub fn min(self, other: Magnitude) -> Magnitude {
+        if self <= other { self } else { other }
+    }
+
+    /// `self / other` (other non-zero; infinity if other is zero and self is not).
+    pub fn div(self, other: Magnitude) -> Magnitude {
+        if self.is_zero() {
+            return Magnitude::ZERO;
+        }
+        if other.is_zero() || self.is_infinite() {
+            return Magnitude::INFINITY;
+        }
+        if other.is_infinite() {
+            return Magnitude::ZERO;
+        }
+        Magnitude::from_parts(self.mant / other.mant, self.exp - other.exp)
+    }
+
+    /// `self^k` for a real exponent (approximate).
+    pub fn powf(self, k: f64) -> Magnitude {
+        if self.is_zero() {
+            return if k > 0.0 {
+                Magnitude::ZERO
+            } else {
+                Magnitude::ONE
+            };
+        }
+        let l = self.log2() * k;
+        let e = l.floor();
+        Magnitude::from_parts(2f64.powf(l - e), e as i64)
+    }
+}
+
+impl PartialOrd for Magnitude {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(match (self.is_zero(), other.is_zero()) {
+            (true, true) => Ordering::Equal,
+            (true, false) => Ordering::Less,
+            (false, true) => Ordering::Greater,
+            _ => match (self.is_infinite(), other.is_infinite()) {
+                (true, true) => Ordering::Equal,
+                (true, false) => Ordering::Greater,
+                (false, true) => Ordering::Less,
+                _ => self.exp.cmp(&other.exp).then(
+                    self.mant
+                        .partial_cmp(&other.mant)
+                        .unwrap_or(Ordering::Equal),
+                ),
+            },
+        })
+    }
+}
+
+impl std::ops::Mul for Magnitude {
+    type Output = Magnitude;
+    fn mul(self, rhs: Magnitude) -> Magnitude {
+        if self.is_zero() || rhs.is_zero() {
+            return Magnitude::ZERO;
+        }
+        if self.is_infinite() || rhs.is_infinite() {
+            return Magnitude::INFINITY;
+        }
+        Magnitude::from_parts(self.mant * rhs.mant, self.exp + rhs.exp)
+    }
+}
+
+impl std::ops::Add for Magnitude {
+    type Output = Magnitude;
+    fn add(self, rhs: Magnitude) -> Magnitude {
+        if self.is_zero() {
+            return rhs;
+        }
+        if rhs.is_zero() {
+            return self;
+        }
+        if self.is_infinite() || rhs.is_infinite() {
+            return Magnitude::INFINITY;
+        }
+        let (big, small) = if self >= rhs {
+            (self, rhs)
+        } else {
+            (rhs, self)
+        };
+        let shift = big.exp - small.exp;
+        if shift > 80 {
+            return big;
+        }
+        Magnitude::from_parts(big.mant + small.mant * 2f64.powi(-(shift as i32)), big.exp)
+    }
+}
+
+impl fmt::Display for Magnitude {
+    /// Scientific notation with 3 significant digits, e.g. `4.46e-6`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.is_zero() {
+            return write!(f, "0");
+        }
+        if self.is_infinite() {
+            return write!(f, "inf");
+        }
+        let l = self.log10();
+        let e = l.floor();
+        let mut m = 10f64.powf(l - e);
+        let mut e = e as i64;
+        let digits = f.precision().unwrap_or(3);
+        let scale = 10f64.powi(digits as i32 - 1);
+        m = (m * scale).round() / scale;
+        if m >= 10.0 {
+            m /= 10.0;
+            e += 1;
+        }
+        write!(f, "{:.*}e{}", digits.saturating_sub(1), m, e)
+    }
+}
+
+fn frexp(x: f64) -> (f64, i64) {
+    // x finite, non-zero, positive
+    let bits = x.to_bits();
+    let raw_exp = ((bits >> 52) & 0x7ff) as i64;
+    if raw_exp == 0 {
+        // subnormal: scale up first
+        let (m, e) = frexp(x * 2f64.powi(64));
+        return (m, e - 64);
+    }
+    let m = f64::from_bits((bits & !(0x7ffu64 << 52)) | (1022u64 << 52));
+    (m, raw_exp - 1022)
+}
+
+fn integer_mant_exp(n: &rug::Integer) -> (f64, i64) {
+    let bits = n.significant_bits() as i64;
+    if bits <= 60 {
+        return (n.to_f64().abs(), 0);
+    }
+    let shift = bits - 60;
+    let top = rug::Integer::from(n >> (shift as u32));
+    (top.to_f64().abs(), shift)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frexp_matches_definition() {
+        for &x in &[1.0, 0.75, 3.0, 1e-310, 1e300, f64::MIN_POSITIVE] {
+            let (m, e) = frexp(x);
+            assert!((0.5..1.0).contains(&m), "{x}: {m}");
+            assert_eq!(m * 2f64.powi(e as i32), x);
+        }
+    }
+
+    #[test]
+    fn rational_magnitude_beyond_f64_range() {
+        let q = rug::Rational::from((1, rug::Integer::from(10).pow(400)));
+        assert!((Magnitude::from_rational(&q).log10() + 400.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn ordering_and_sum() {
+        let a = Magnitude::from_f64(2.0);
+        let b = Magnitude::from_f64(3.0);
+        assert!(a < b);
+        assert_eq!((a + b).to_f64(), 5.0);
+        assert_eq!((a * b).to_f64(), 6.0);
+        assert!(Magnitude::ZERO < a && a < Magnitude::INFINITY);
+        assert_eq!(format!("{}", Magnitude::from_f64(4.4567e-6)), "4.46e-6");
+    }
+}

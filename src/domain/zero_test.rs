@@ -1,0 +1,127 @@
+//! The zero-test policy: the one place where "is this coefficient zero / negligible?" is
+//! decided.
+//!
+//! # Definition
+//!
+//! A [`ZeroTest`] holds an absolute threshold `abs` and a relative threshold `rel`. For an
+//! element `a` with error radius `r` (zero except for balls) and a *reference norm* `N`, the
+//! threshold is `t = abs + rel · N` and
+//!
+//! * `|a| + r ≤ t` → [`Decision::Zero`],
+//! * `|a| > t + r` → [`Decision::NonZero`],
+//! * otherwise → [`Decision::Undecided`] (only possible when `r > 0`).
+//!
+//! The reference norm `N` is always the **max-norm (largest coefficient magnitude, `‖·‖∞`)
+//! of the object the coefficient belongs to** — the polynomial being trimmed, or the
+//! operands whose combination produced the value (for a cancellation `a − b`, `max(|a|, |b|)`).
+//! The caller passes it explicitly, so every decision documents what it is relative to.
+//!
+//! `ZeroTest::EXACT` (both thresholds zero) is the exact test; over Q it is the only sensible
+//! one. Keep the field's unit roundoff (`Ring::unit_roundoff`) separate from a problem's
+//! tolerance (an approximate-GCD ε): build the policy from the one you mean.
+
+use super::{Magnitude, Ring};
+
+/// The answer of a zero test. Exact and point-valued fields never answer `Undecided`; balls
+/// that contain zero but are wider than the threshold do.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Decision {
+    /// Negligible under the policy (exactly zero for the exact policy).
+    Zero,
+    /// Certainly above the threshold.
+    NonZero,
+    /// The element's error radius straddles the threshold: more precision is needed.
+    Undecided,
+}
+
+/// Absolute + relative zero-test thresholds; see the [module documentation](self).
+///
+/// ```
+/// use hensel_lab::domain::{Decision, F64Field, Magnitude, Ring, ZeroTest};
+/// let f = F64Field;
+/// let policy = ZeroTest::relative(Magnitude::from_f64(1e-12));
+/// let norm = Magnitude::from_f64(1e3);
+/// assert_eq!(policy.decide(&f, &1e-10, norm), Decision::Zero);
+/// assert_eq!(policy.decide(&f, &1e-8, norm), Decision::NonZero);
+/// assert_eq!(ZeroTest::EXACT.decide(&f, &1e-300, norm), Decision::NonZero);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ZeroTest {
+    /// Absolute threshold.
+    pub abs: Magnitude,
+    /// Threshold relative to the reference max-norm.
+    pub rel: Magnitude,
+}
+
+impl ZeroTest {
+    /// The exact test: only an exact zero (with zero error radius) is zero.
+    pub const EXACT: ZeroTest = ZeroTest {
+        abs: Magnitude::ZERO,
+        rel: Magnitude::ZERO,
+    };
+
+    /// A policy with both thresholds.
+    pub fn new(abs: Magnitude, rel: Magnitude) -> Self {
+        ZeroTest { abs, rel }
+    }
+
+    /// Only an absolute threshold.
+    pub fn absolute(abs: Magnitude) -> Self {
+        ZeroTest {
+            abs,
+            rel: Magnitude::ZERO,
+        }
+    }
+
+    /// Only a relative threshold (relative to the reference max-norm).
+    pub fn relative(rel: Magnitude) -> Self {
+        ZeroTest {
+            abs: Magnitude::ZERO,
+            rel,
+        }
+    }
+
+    /// The rounding-level policy of a ring: relative threshold `factor · u` with `u` the
+    /// ring's unit roundoff (exact for exact rings). `factor` accounts for the number of
+    /// roundings that produced the value (e.g. the degree of a polynomial whose evaluation
+    /// it is).
+    pub fn rounding<R: Ring>(ring: &R, factor: f64) -> Self {
+        ZeroTest::relative(ring.unit_roundoff() * Magnitude::from_f64(factor))
+    }
+
+    /// True for the exact policy.
+    pub fn is_exact(&self) -> bool {
+        self.abs.is_zero() && self.rel.is_zero()
+    }
+
+    /// The threshold `abs + rel · reference`.
+    pub fn threshold(&self, reference: Magnitude) -> Magnitude {
+        self.abs + self.rel * reference
+    }
+
+    /// Decides whether `a` is negligible relative to `reference` (see the module docs).
+    pub fn decide<R: Ring>(&self, ring: &R, a: &R::Element, reference: Magnitude) -> Decision {
+        let radius = ring.error_radius(a);
+        if self.is_exact() && radius.is_zero() {
+            return if ring.is_zero(a) {
+                Decision::Zero
+            } else {
+                Decision::NonZero
+            };
+        }
+        let t = self.threshold(reference);
+        let m = ring.magnitude(a);
+        if m + radius <= t {
+            Decision::Zero
+        } else if m > t + radius {
+            Decision::NonZero
+        } else {
+            Decision::Undecided
+        }
+    }
+
+    /// True only when the decision is [`Decision::Zero`].
+    pub fn is_negligible<R: Ring>(&self, ring: &R, a: &R::Element, reference: Magnitude) -> bool {
+        self.decide(ring, a, reference) == Decision::Zero
+    }
+}

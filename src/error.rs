@@ -1,0 +1,80 @@
+//! The one error type of hensel-lab.
+//!
+//! Every fallible public function returns [`Result<T>`](Result). The variants separate what the
+//! caller can act on: bad input (with a position for text), an operation that is undefined
+//! (division by zero, a non-exact division), and an answer that could not be decided at the
+//! working precision (the caller may retry with more bits).
+
+use std::path::PathBuf;
+
+/// Convenience alias used throughout the crate.
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Everything that can go wrong in hensel-lab.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Malformed text input. `line` and `column` are 1-based; the column counts characters.
+    #[error("parse error at line {line}, column {column}: {message}")]
+    Parse {
+        /// 1-based line of the offending character.
+        line: usize,
+        /// 1-based column (in characters) of the offending character.
+        column: usize,
+        /// What was found and what was expected.
+        message: String,
+    },
+    /// Division by an element that is exactly zero.
+    #[error("division by zero{0}")]
+    DivisionByZero(String),
+    /// A division that was required to be exact left a non-zero remainder.
+    #[error("not divisible: {0}")]
+    NotDivisible(String),
+    /// An argument outside the domain of the operation (the message names it).
+    #[error("invalid input: {0}")]
+    InvalidInput(String),
+    /// A value that has no representation in the target field (NaN, infinity, a complex
+    /// number converted to a real field, ...).
+    #[error("not representable: {0}")]
+    NotRepresentable(String),
+    /// The answer could not be decided at this precision; more bits may decide it.
+    #[error("undecided at {bits} bits: {what}")]
+    InsufficientPrecision {
+        /// The working precision that was not enough.
+        bits: u32,
+        /// What could not be decided.
+        what: String,
+    },
+    /// An iteration did not converge; `what` says which and how far it got.
+    #[error("no convergence after {iterations} iterations: {what}")]
+    NoConvergence {
+        /// Iterations performed.
+        iterations: usize,
+        /// What was being iterated and the best estimate reached.
+        what: String,
+    },
+    /// Reading or writing a file failed.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file concerned.
+        path: PathBuf,
+        /// The underlying error.
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+impl Error {
+    /// A parse error at a 1-based line and column.
+    pub fn parse(line: usize, column: usize, message: impl Into<String>) -> Self {
+        Error::Parse {
+            line,
+            column,
+            message: message.into(),
+        }
+    }
+
+    /// Shorthand for [`Error::InvalidInput`].
+    pub fn invalid(message: impl Into<String>) -> Self {
+        Error::InvalidInput(message.into())
+    }
+}

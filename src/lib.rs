@@ -1,0 +1,25 @@
+//! # hensel-lab
+//!
+//! Exact and arbitrary-precision computer algebra for *approximate algebra* at singular
+//! points, after Sasaki & Inaba, "Towards Controlling Aircraft in Severe Accidents — Use of
+//! Multivariate Power-series Roots".
+//!
+//! The same algorithm code runs over exact rationals, MPFR floats at any precision, f64 and
+//! their complex versions, so a result can be computed exactly and re-run at lower precisions
+//! to measure what was lost.
+//!
+//! * [`domain`] — coefficient rings and fields as explicit objects, conversions, the zero-test
+//!   policy.
+//! * [`poly`] — dense univariate and sparse multivariate polynomials, truncated multivariate
+//!   power series, the text format.
+//! * [`error`] — the one error type.
+//! * [`cli`] — the command-line layer (field specifications, output conventions).
+
+#![warn(missing_docs)]
+
+pub mod cli;
+pub mod domain;
+pub mod error;
+pub mod poly;
+
+pub use error::{Error, Result};

@@ -1,0 +1,18 @@
+//! Polynomials and truncated power series, generic over the coefficient ring.
+//!
+//! * [`DensePoly`] — dense univariate, low degree first.
+//! * [`MultiPoly`] — sparse multivariate with named [`Vars`], flat coefficient and exponent
+//!   arrays in graded lexicographic order; [`MultiPolyRing`] makes them a [`crate::domain::Ring`].
+//! * [`Series`] — truncated multivariate power series (total or weighted degree).
+//! * [`parse()`] and the `Display` impls — the infix text format shared with CAS systems.
+
+mod dense;
+mod display;
+mod multi;
+mod parse;
+mod series;
+
+pub use dense::DensePoly;
+pub use multi::{MultiPoly, MultiPolyRing, Vars, cmp_grlex};
+pub use parse::{ParseOptions, parse, parse_exact, parse_with};
+pub use series::Series;

@@ -1,0 +1,921 @@
+//! Sparse multivariate polynomials with named variables.
+//!
+//! # Representation
+//!
+//! Terms are stored as two flat parallel arrays — `coeffs[i]` and the exponent vector
+//! `exps[i·n .. (i+1)·n]` for `n` variables — sorted strictly increasing in the
+//! **graded lexicographic order** (total degree first, then lexicographic with the first
+//! variable most significant). No stored coefficient is structurally zero. The flat layout
+//! lets packed exponents replace the `u32` array later behind the same API.
+//!
+//! Printing lists terms from the largest monomial down: `x^5 + 5/3*x^4 + … - x*y + …`.
+//!
+//! Binary operations between polynomials over different variable lists first embed both in
+//! the union of the lists (the left operand's variables first).
+
+use super::dense::DensePoly;
+use super::display::{monomial_string, write_sum};
+use crate::domain::{ConvertExact, Field, Magnitude, Ring, ZeroTest, convert};
+use crate::error::{Error, Result};
+use std::cmp::Ordering;
+use std::fmt;
+use std::sync::Arc;
+
+/// An ordered list of variable names, shared cheaply between polynomials.
+///
+/// ```
+/// use hensel_lab::poly::Vars;
+/// let v = Vars::new(["X", "alpha_m0"]).unwrap();
+/// assert_eq!(v.index_of("alpha_m0"), Some(1));
+/// assert!(Vars::new(["x", "x"]).is_err());
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Vars(Arc<[String]>);
+
+impl Vars {
+    /// A variable list; names must be distinct identifiers.
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] for a repeated or malformed name.
+    pub fn new<S: AsRef<str>>(names: impl IntoIterator<Item = S>) -> Result<Self> {
+        let names: Vec<String> = names.into_iter().map(|s| s.as_ref().to_string()).collect();
+        for (i, n) in names.iter().enumerate() {
+            let ok = n
+                .chars()
+                .next()
+                .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+                && n.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+            if !ok {
+                return Err(Error::invalid(format!("'{n}' is not a variable name")));
+            }
+            if names[..i].contains(n) {
+                return Err(Error::invalid(format!("variable '{n}' is listed twice")));
+            }
+        }
+        Ok(Vars(names.into()))
+    }
+
+    /// No variables (constants only).
+    pub fn empty() -> Self {
+        Vars(Arc::from(Vec::<String>::new()))
+    }
+
+    /// The number of variables.
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// True when there are no variables.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// The names.
+    pub fn names(&self) -> &[String] {
+        &self.0
+    }
+
+    /// The position of a variable.
+    pub fn index_of(&self, name: &str) -> Option<usize> {
+        self.0.iter().position(|n| n == name)
+    }
+
+    /// The position of a variable, or an error naming it.
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] when the variable is not in the list.
+    pub fn require(&self, name: &str) -> Result<usize> {
+        self.index_of(name).ok_or_else(|| {
+            Error::invalid(format!(
+                "unknown variable '{name}' (the variables are: {})",
+                self.0.join(", ")
+            ))
+        })
+    }
+
+    /// The union: these variables, then those of `other` not already present.
+    pub fn union(&self, other: &Vars) -> Vars {
+        if self == other {
+            return self.clone();
+        }
+        let mut names = self.0.to_vec();
+        for n in other.0.iter() {
+            if !names.contains(n) {
+                names.push(n.clone());
+            }
+        }
+        Vars(names.into())
+    }
+}
+
+/// Graded lexicographic comparison of exponent vectors.
+pub fn cmp_grlex(a: &[u32], b: &[u32]) -> Ordering {
+    let da: u64 = a.iter().map(|&e| e as u64).sum();
+    let db: u64 = b.iter().map(|&e| e as u64).sum();
+    da.cmp(&db).then_with(|| a.cmp(b))
+}
+
+/// A sparse multivariate polynomial over `R` (see the [module docs](self)).
+///
+/// ```
+/// use hensel_lab::domain::RationalField;
+/// use hensel_lab::poly::{parse, MultiPoly};
+/// let p: MultiPoly<_> = parse("(x + 1/3)^2 - x*y", &RationalField).unwrap();
+/// assert_eq!(p.to_string(), "x^2 - x*y + 2/3*x + 1/9");
+/// assert_eq!(p.total_degree(), Some(2));
+/// ```
+#[derive(Clone, Debug)]
+pub struct MultiPoly<R: Ring> {
+    ring: R,
+    vars: Vars,
+    exps: Vec<u32>,
+    coeffs: Vec<R::Element>,
+}
+
+impl<R: Ring> MultiPoly<R> {
+    /// The zero polynomial in the given variables.
+    pub fn zero(ring: R, vars: Vars) -> Self {
+        MultiPoly {
+            ring,
+            vars,
+            exps: Vec::new(),
+            coeffs: Vec::new(),
+        }
+    }
+
+    /// The constant `c`.
+    pub fn constant(ring: R, vars: Vars, c: R::Element) -> Self {
+        let n = vars.len();
+        Self::from_terms(ring, vars, vec![(vec![0; n], c)])
+    }
+
+    /// The variable `name` (which must be in `vars`).
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] when `name` is not one of `vars`.
+    pub fn var(ring: R, vars: Vars, name: &str) -> Result<Self> {
+        let i = vars.require(name)?;
+        let mut e = vec![0; vars.len()];
+        e[i] = 1;
+        let one = ring.one();
+        Ok(Self::from_terms(ring, vars, vec![(e, one)]))
+    }
+
+    /// Builds a polynomial from terms in any order; equal monomials are added, exact zeros
+    /// dropped.
+    ///
+    /// # Panics
+    /// If an exponent vector's length differs from the number of variables (a programmer
+    /// error).
+    pub fn from_terms(ring: R, vars: Vars, mut terms: Vec<(Vec<u32>, R::Element)>) -> Self {
+        let n = vars.len();
+        assert!(
+            terms.iter().all(|(e, _)| e.len() == n),
+            "exponent vector length differs from the number of variables"
+        );
+        terms.sort_by(|a, b| cmp_grlex(&a.0, &b.0));
+        let mut exps = Vec::with_capacity(terms.len() * n);
+        let mut coeffs: Vec<R::Element> = Vec::with_capacity(terms.len());
+        let mut last: Option<Vec<u32>> = None;
+        for (e, c) in terms {
+            if last.as_ref() == Some(&e) {
+                let acc = coeffs.last_mut().expect("a previous term");
+                ring.add_assign(acc, &c);
+            } else {
+                exps.extend_from_slice(&e);
+                coeffs.push(c);
+                last = Some(e);
+            }
+        }
+        let mut p = MultiPoly {
+            ring,
+            vars,
+            exps,
+            coeffs,
+        };
+        p.drop_zeros();
+        p
+    }
+
+    fn drop_zeros(&mut self) {
+        if self.coeffs.iter().all(|c| !self.ring.is_zero(c)) {
+            return;
+        }
+        let n = self.vars.len();
+        let mut exps = Vec::with_capacity(self.exps.len());
+        let mut coeffs = Vec::with_capacity(self.coeffs.len());
+        for (i, c) in std::mem::take(&mut self.coeffs).into_iter().enumerate() {
+            if !self.ring.is_zero(&c) {
+                exps.extend_from_slice(&self.exps[i * n..(i + 1) * n]);
+                coeffs.push(c);
+            }
+        }
+        self.exps = exps;
+        self.coeffs = coeffs;
+    }
+
+    /// Checks the representation invariant (sorted, distinct, no stored zeros).
+    pub fn is_valid(&self) -> bool {
+        let n = self.vars.len();
+        self.exps.len() == self.coeffs.len() * n
+            && self.coeffs.iter().all(|c| !self.ring.is_zero(c))
+            && (1..self.coeffs.len())
+                .all(|i| cmp_grlex(self.exp(i - 1), self.exp(i)) == Ordering::Less)
+    }
+
+    /// The coefficient ring.
+    pub fn ring(&self) -> &R {
+        &self.ring
+    }
+
+    /// The variables.
+    pub fn vars(&self) -> &Vars {
+        &self.vars
+    }
+
+    /// The number of terms.
+    pub fn len(&self) -> usize {
+        self.coeffs.len()
+    }
+
+    /// True for the zero polynomial.
+    pub fn is_zero(&self) -> bool {
+        self.coeffs.is_empty()
+    }
+
+    /// The exponent vector of term `i` (terms in increasing grlex order).
+    pub fn exp(&self, i: usize) -> &[u32] {
+        let n = self.vars.len();
+        &self.exps[i * n..(i + 1) * n]
+    }
+
+    /// The coefficients, in increasing grlex order of their monomials.
+    pub fn coeffs(&self) -> &[R::Element] {
+        &self.coeffs
+    }
+
+    /// Iterates over `(exponents, coefficient)` in increasing grlex order.
+    pub fn terms(&self) -> impl DoubleEndedIterator<Item = (&[u32], &R::Element)> + '_ {
+        (0..self.coeffs.len()).map(move |i| (self.exp(i), &self.coeffs[i]))
+    }
+
+    /// The coefficient of a monomial (zero if absent).
+    pub fn coeff_of(&self, exps: &[u32]) -> R::Element {
+        self.find(exps)
+            .map(|i| self.coeffs[i].clone())
+            .unwrap_or_else(|| self.ring.zero())
+    }
+
+    fn find(&self, exps: &[u32]) -> Option<usize> {
+        let mut lo = 0usize;
+        let mut hi = self.coeffs.len();
+        while lo < hi {
+            let mid = (lo + hi) / 2;
+            match cmp_grlex(self.exp(mid), exps) {
+                Ordering::Less => lo = mid + 1,
+                Ordering::Greater => hi = mid,
+                Ordering::Equal => return Some(mid),
+            }
+        }
+        None
+    }
+
+    /// The constant term.
+    pub fn constant_term(&self) -> R::Element {
+        self.coeff_of(&vec![0; self.vars.len()])
+    }
+
+    /// True when the polynomial is a constant (possibly zero).
+    pub fn is_constant(&self) -> bool {
+        self.coeffs.is_empty() || (self.coeffs.len() == 1 && self.exps.iter().all(|&e| e == 0))
+    }
+
+    /// The total degree, `None` for zero.
+    pub fn total_degree(&self) -> Option<u64> {
+        self.terms()
+            .next_back()
+            .map(|(e, _)| e.iter().map(|&x| x as u64).sum())
+    }
+
+    /// The degree in variable number `i`, `None` for zero.
+    pub fn degree_in(&self, i: usize) -> Option<u32> {
+        self.terms().map(|(e, _)| e[i]).max()
+    }
+
+    /// The leading term in grlex order: (exponents, coefficient).
+    pub fn leading_term(&self) -> Option<(&[u32], &R::Element)> {
+        self.terms().next_back()
+    }
+
+    /// Max-norm `max |c|` of the coefficients.
+    pub fn norm_max(&self) -> Magnitude {
+        self.coeffs
+            .iter()
+            .map(|c| self.ring.magnitude(c))
+            .fold(Magnitude::ZERO, Magnitude::max)
+    }
+
+    /// Exact equality (same variables, monomials and coefficients).
+    pub fn eq_exact(&self, other: &Self) -> bool {
+        if self.vars != other.vars {
+            let (a, b) = self.aligned(other);
+            return a.eq_exact(&b);
+        }
+        self.exps == other.exps
+            && self.coeffs.len() == other.coeffs.len()
+            && self
+                .coeffs
+                .iter()
+                .zip(&other.coeffs)
+                .all(|(a, b)| self.ring.eq_exact(a, b))
+    }
+
+    /// The same polynomial over a variable list that contains all of this one's variables.
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] when a variable of `self` that occurs in a term is missing from
+    /// `vars`.
+    pub fn with_vars(&self, vars: &Vars) -> Result<Self> {
+        if *vars == self.vars {
+            return Ok(self.clone());
+        }
+        let n_old = self.vars.len();
+        let map: Vec<Option<usize>> = self.vars.names().iter().map(|n| vars.index_of(n)).collect();
+        let mut terms = Vec::with_capacity(self.len());
+        for (e, c) in self.terms() {
+            let mut ne = vec![0; vars.len()];
+            for k in 0..n_old {
+                match map[k] {
+                    Some(j) => ne[j] = e[k],
+                    None if e[k] == 0 => {}
+                    None => {
+                        return Err(Error::invalid(format!(
+                            "variable '{}' occurs but is not in the new variable list",
+                            self.vars.names()[k]
+                        )));
+                    }
+                }
+            }
+            terms.push((ne, c.clone()));
+        }
+        Ok(Self::from_terms(self.ring.clone(), vars.clone(), terms))
+    }
+
+    fn aligned(&self, other: &Self) -> (Self, Self) {
+        let u = self.vars.union(&other.vars);
+        (
+            self.with_vars(&u).expect("union contains all variables"),
+            other.with_vars(&u).expect("union contains all variables"),
+        )
+    }
+
+    fn combine(&self, other: &Self, negate_other: bool) -> Self {
+        if self.vars != other.vars {
+            let (a, b) = self.aligned(other);
+            return a.combine(&b, negate_other);
+        }
+        let r = &self.ring;
+        let n = self.vars.len();
+        let mut exps = Vec::with_capacity(self.exps.len() + other.exps.len());
+        let mut coeffs = Vec::with_capacity(self.len() + other.len());
+        let (mut i, mut j) = (0, 0);
+        while i < self.len() || j < other.len() {
+            let ord = if i == self.len() {
+                Ordering::Greater
+            } else if j == other.len() {
+                Ordering::Less
+            } else {
+                cmp_grlex(self.exp(i), other.exp(j))
+            };
+            match ord {
+                Ordering::Less => {
+                    exps.extend_from_slice(self.exp(i));
+                    coeffs.push(self.coeffs[i].clone());
+                    i += 1;
+                }
+                Ordering::Greater => {
+                    exps.extend_from_slice(other.exp(j));
+                    let c = &other.coeffs[j];
+                    coeffs.push(if negate_other { r.neg(c) } else { c.clone() });
+                    j += 1;
+                }
+                Ordering::Equal => {
+                    let c = if negate_other {
+                        r.sub(&self.coeffs[i], &other.coeffs[j])
+                    } else {
+                        r.add(&self.coeffs[i], &other.coeffs[j])
+                    };
+                    if !r.is_zero(&c) {
+                        exps.extend_from_slice(self.exp(i));
+                        coeffs.push(c);
+                    }
+                    i += 1;
+                    j += 1;
+                }
+            }
+        }
+        debug_assert_eq!(exps.len(), coeffs.len() * n);
+        MultiPoly {
+            ring: r.clone(),
+            vars: self.vars.clone(),
+            exps,
+            coeffs,
+        }
+    }
+
+    /// `self + other`.
+    pub fn add(&self, other: &Self) -> Self {
+        self.combine(other, false)
+    }
+
+    /// `self - other`.
+    pub fn sub(&self, other: &Self) -> Self {
+        self.combine(other, true)
+    }
+
+    /// `-self`.
+    pub fn neg(&self) -> Self {
+        MultiPoly {
+            ring: self.ring.clone(),
+            vars: self.vars.clone(),
+            exps: self.exps.clone(),
+            coeffs: self.coeffs.iter().map(|c| self.ring.neg(c)).collect(),
+        }
+    }
+
+    /// `c · self`.
+    pub fn scale(&self, c: &R::Element) -> Self {
+        let mut p = MultiPoly {
+            ring: self.ring.clone(),
+            vars: self.vars.clone(),
+            exps: self.exps.clone(),
+            coeffs: self.coeffs.iter().map(|a| self.ring.mul(a, c)).collect(),
+        };
+        p.drop_zeros();
+        p
+    }
+
+    /// `self · other`, keeping only products whose monomial passes `keep` (used by truncated
+    /// series to skip terms beyond the truncation order).
+    pub(crate) fn mul_filtered(&self, other: &Self, keep: impl Fn(&[u32]) -> bool) -> Self {
+        if self.vars != other.vars {
+            let (a, b) = self.aligned(other);
+            return a.mul_filtered(&b, keep);
+        }
+        let r = &self.ring;
+        let n = self.vars.len();
+        let mut acc: std::collections::HashMap<Vec<u32>, R::Element> =
+            std::collections::HashMap::with_capacity(self.len() + other.len());
+        let mut e = vec![0u32; n];
+        for (ea, ca) in self.terms() {
+            for (eb, cb) in other.terms() {
+                for k in 0..n {
+                    e[k] = ea[k] + eb[k];
+                }
+                if !keep(&e) {
+                    continue;
+                }
+                match acc.get_mut(e.as_slice()) {
+                    Some(slot) => r.mul_add_assign(slot, ca, cb),
+                    None => {
+                        acc.insert(e.clone(), r.mul(ca, cb));
+                    }
+                }
+            }
+        }
+        Self::from_terms(r.clone(), self.vars.clone(), acc.into_iter().collect())
+    }
+
+    /// `self · other`.
+    pub fn mul(&self, other: &Self) -> Self {
+        self.mul_filtered(other, |_| true)
+    }
+
+    /// `self^n` by binary powering.
+    pub fn pow(&self, mut n: u64) -> Self {
+        let mut result = Self::constant(self.ring.clone(), self.vars.clone(), self.ring.one());
+        let mut base = self.clone();
+        while n > 0 {
+            if n & 1 == 1 {
+                result = result.mul(&base);
+            }
+            n >>= 1;
+            if n > 0 {
+                base = base.mul(&base);
+            }
+        }
+        result
+    }
+
+    /// The value at a point (one value per variable, in variable order).
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] when the point has the wrong number of coordinates.
+    pub fn eval(&self, point: &[R::Element]) -> Result<R::Element> {
+        if point.len() != self.vars.len() {
+            return Err(Error::invalid(format!(
+                "evaluation point has {} coordinates for {} variables",
+                point.len(),
+                self.vars.len()
+            )));
+        }
+        let r = &self.ring;
+        let mut sum = r.zero();
+        // powers are cached per variable
+        let mut powers: Vec<Vec<R::Element>> =
+            point.iter().map(|x| vec![r.one(), x.clone()]).collect();
+        for (e, c) in self.terms() {
+            let mut t = c.clone();
+            for (k, &ek) in e.iter().enumerate() {
+                if ek == 0 {
+                    continue;
+                }
+                let pk = &mut powers[k];
+                while pk.len() <= ek as usize {
+                    let next = r.mul(pk.last().expect("non-empty"), &point[k]);
+                    pk.push(next);
+                }
+                r.mul_assign(&mut t, &pk[ek as usize]);
+            }
+            r.add_assign(&mut sum, &t);
+        }
+        Ok(sum)
+    }
+
+    /// Substitutes the value `x` for variable number `i` (the variable stays in the list
+    /// with exponent zero everywhere).
+    pub fn eval_var(&self, i: usize, x: &R::Element) -> Self {
+        let r = &self.ring;
+        let mut powers = vec![r.one()];
+        let terms = self
+            .terms()
+            .map(|(e, c)| {
+                while powers.len() <= e[i] as usize {
+                    let next = r.mul(powers.last().expect("non-empty"), x);
+                    powers.push(next);
+                }
+                let mut ne = e.to_vec();
+                ne[i] = 0;
+                (ne, r.mul(c, &powers[e[i] as usize]))
+            })
+            .collect();
+        Self::from_terms(r.clone(), self.vars.clone(), terms)
+    }
+
+    /// Substitutes the polynomial `q` for variable number `i` (Horner in that variable).
+    pub fn substitute(&self, i: usize, q: &Self) -> Self {
+        let u = self.to_univariate(i);
+        let mut acc = Self::zero(self.ring.clone(), self.vars.clone());
+        for c in u.coeffs().iter().rev() {
+            acc = acc.mul(q).add(c);
+        }
+        acc
+    }
+
+    /// The substitution `x_i → a·x_i + b`.
+    pub fn substitute_linear(&self, i: usize, a: &R::Element, b: &R::Element) -> Self {
+        let xi = self.monomial_var(i);
+        let lin = xi.scale(a).add(&Self::constant(
+            self.ring.clone(),
+            self.vars.clone(),
+            b.clone(),
+        ));
+        self.substitute(i, &lin)
+    }
+
+    fn monomial_var(&self, i: usize) -> Self {
+        let mut e = vec![0; self.vars.len()];
+        e[i] = 1;
+        Self::from_terms(
+            self.ring.clone(),
+            self.vars.clone(),
+            vec![(e, self.ring.one())],
+        )
+    }
+
+    /// The partial derivative with respect to variable number `i`.
+    pub fn derivative(&self, i: usize) -> Self {
+        let r = &self.ring;
+        let terms = self
+            .terms()
+            .filter(|(e, _)| e[i] > 0)
+            .map(|(e, c)| {
+                let mut ne = e.to_vec();
+                ne[i] -= 1;
+                (ne, r.mul(c, &r.from_i64(e[i] as i64)))
+            })
+            .collect();
+        Self::from_terms(r.clone(), self.vars.clone(), terms)
+    }
+
+    /// The terms of total degree exactly `d` (in all variables).
+    pub fn homogeneous_part(&self, d: u64) -> Self {
+        self.filter_terms(|e| e.iter().map(|&x| x as u64).sum::<u64>() == d)
+    }
+
+    /// The terms whose exponent vectors satisfy `keep`.
+    pub fn filter_terms(&self, keep: impl Fn(&[u32]) -> bool) -> Self {
+        let n = self.vars.len();
+        let mut exps = Vec::new();
+        let mut coeffs = Vec::new();
+        for (e, c) in self.terms() {
+            if keep(e) {
+                exps.extend_from_slice(e);
+                coeffs.push(c.clone());
+            }
+        }
+        debug_assert_eq!(exps.len(), coeffs.len() * n);
+        MultiPoly {
+            ring: self.ring.clone(),
+            vars: self.vars.clone(),
+            exps,
+            coeffs,
+        }
+    }
+
+    /// Removes the terms that `test` finds negligible relative to `‖self‖∞`.
+    pub fn trim(&self, test: &ZeroTest) -> Self {
+        let norm = self.norm_max();
+        let mut terms = Vec::new();
+        for (e, c) in self.terms() {
+            if !test.is_negligible(&self.ring, c, norm) {
+                terms.push((e.to_vec(), c.clone()));
+            }
+        }
+        Self::from_terms(self.ring.clone(), self.vars.clone(), terms)
+    }
+
+    /// The polynomial as a univariate polynomial in variable number `i` whose coefficients
+    /// are polynomials in the same variable list (with exponent zero in variable `i`).
+    pub fn to_univariate(&self, i: usize) -> DensePoly<MultiPolyRing<R>> {
+        let ring = MultiPolyRing::new(self.ring.clone(), self.vars.clone());
+        let deg = self.degree_in(i).map_or(0, |d| d as usize + 1);
+        let mut buckets: Vec<Vec<(Vec<u32>, R::Element)>> = vec![Vec::new(); deg];
+        for (e, c) in self.terms() {
+            let mut ne = e.to_vec();
+            ne[i] = 0;
+            buckets[e[i] as usize].push((ne, c.clone()));
+        }
+        let coeffs = buckets
+            .into_iter()
+            .map(|t| Self::from_terms(self.ring.clone(), self.vars.clone(), t))
+            .collect();
+        DensePoly::new(ring, coeffs)
+    }
+
+    /// The inverse of [`MultiPoly::to_univariate`]: `Σ c_k · x_i^k`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] when a coefficient contains variable `i` or has another
+    /// variable list.
+    pub fn from_univariate(i: usize, u: &DensePoly<MultiPolyRing<R>>) -> Result<Self> {
+        let ring = u.ring().base.clone();
+        let vars = u.ring().vars.clone();
+        let mut terms = Vec::new();
+        for (k, c) in u.coeffs().iter().enumerate() {
+            if c.vars != vars {
+                return Err(Error::invalid("coefficient over a different variable list"));
+            }
+            for (e, a) in c.terms() {
+                if e[i] != 0 {
+                    return Err(Error::invalid(format!(
+                        "coefficient of {}^{k} contains {}",
+                        vars.names()[i],
+                        vars.names()[i]
+                    )));
+                }
+                let mut ne = e.to_vec();
+                ne[i] = k as u32;
+                terms.push((ne, a.clone()));
+            }
+        }
+        Ok(Self::from_terms(ring, vars, terms))
+    }
+
+    /// Division by `b`, which must be monic in variable number `i`: `self = q·b + r` with
+    /// `deg_i r < deg_i b`, over any coefficient ring.
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] when `b`'s leading coefficient in `x_i` is not 1;
+    /// [`Error::DivisionByZero`] when `b` is zero.
+    pub fn div_rem_monic_in(&self, i: usize, b: &Self) -> Result<(Self, Self)> {
+        let (a, b) = if self.vars == b.vars {
+            (self.clone(), b.clone())
+        } else {
+            self.aligned(b)
+        };
+        let (q, r) = a.to_univariate(i).div_rem_monic(&b.to_univariate(i))?;
+        Ok((Self::from_univariate(i, &q)?, Self::from_univariate(i, &r)?))
+    }
+
+    /// Pseudo-division in variable number `i`:
+    /// `lc_i(b)^(deg_i self − deg_i b + 1) · self = q·b + r` with `deg_i r < deg_i b`.
+    ///
+    /// # Errors
+    /// [`Error::DivisionByZero`] when `b` is zero.
+    pub fn pseudo_div_rem_in(&self, i: usize, b: &Self) -> Result<(Self, Self)> {
+        let (a, b) = if self.vars == b.vars {
+            (self.clone(), b.clone())
+        } else {
+            self.aligned(b)
+        };
+        let (q, r) = a.to_univariate(i).pseudo_div_rem(&b.to_univariate(i))?;
+        Ok((Self::from_univariate(i, &q)?, Self::from_univariate(i, &r)?))
+    }
+
+    /// Converts the coefficients to another field (one correct rounding each).
+    ///
+    /// # Errors
+    /// When a coefficient has no image in `to`.
+    pub fn change_field<S: ConvertExact>(&self, to: &S) -> Result<MultiPoly<S>>
+    where
+        R: ConvertExact,
+    {
+        let mut terms = Vec::with_capacity(self.len());
+        for (e, c) in self.terms() {
+            terms.push((e.to_vec(), convert(&self.ring, to, c)?));
+        }
+        Ok(MultiPoly::from_terms(to.clone(), self.vars.clone(), terms))
+    }
+
+    /// Applies `f` to every coefficient.
+    pub fn map<S: Ring>(&self, to: &S, f: impl Fn(&R::Element) -> S::Element) -> MultiPoly<S> {
+        let terms = self.terms().map(|(e, c)| (e.to_vec(), f(c))).collect();
+        MultiPoly::from_terms(to.clone(), self.vars.clone(), terms)
+    }
+}
+
+impl<R: Field> MultiPoly<R> {
+    /// Exact division by `b` (multivariate division by leading terms in grlex order).
+    /// Over inexact fields, remainder terms that `test` finds negligible relative to
+    /// `‖self‖∞` are discarded.
+    ///
+    /// # Errors
+    /// [`Error::NotDivisible`] when a non-negligible term is left over;
+    /// [`Error::DivisionByZero`] when `b` is zero.
+    pub fn exact_div(&self, b: &Self, test: &ZeroTest) -> Result<Self> {
+        if self.vars != b.vars {
+            let (a, b) = self.aligned(b);
+            return a.exact_div(&b, test);
+        }
+        let r = &self.ring;
+        let Some((lb_e, lb_c)) = b.leading_term() else {
+            return Err(Error::DivisionByZero(": multivariate division by 0".into()));
+        };
+        let lb_e = lb_e.to_vec();
+        let lb_inv = r.try_inv(lb_c)?;
+        let norm = self.norm_max();
+        let mut rem = self.clone();
+        let mut quo_terms = Vec::new();
+        while let Some((e, c)) = rem.leading_term() {
+            let e = e.to_vec();
+            if e.iter().zip(&lb_e).all(|(a, b)| a >= b) {
+                let qe: Vec<u32> = e.iter().zip(&lb_e).map(|(a, b)| a - b).collect();
+                let qc = r.mul(c, &lb_inv);
+                let t =
+                    Self::from_terms(r.clone(), self.vars.clone(), vec![(qe.clone(), qc.clone())]);
+                rem = rem.sub(&t.mul(b));
+                // the leading monomial cancels exactly in theory; remove rounding residue
+                rem = rem.filter_terms(|m| m != e.as_slice());
+                quo_terms.push((qe, qc));
+            } else if test.is_negligible(r, c, norm) {
+                rem = rem.filter_terms(|m| m != e.as_slice());
+            } else {
+                return Err(Error::NotDivisible(format!(
+                    "the term {} is left over",
+                    Self::from_terms(r.clone(), self.vars.clone(), vec![(e, c.clone())])
+                )));
+            }
+        }
+        Ok(Self::from_terms(r.clone(), self.vars.clone(), quo_terms))
+    }
+}
+
+impl<R: Ring> fmt::Display for MultiPoly<R> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let names = self.vars.names();
+        write_sum(
+            f,
+            &self.ring,
+            self.terms()
+                .rev()
+                .map(|(e, c)| (c, monomial_string(names, e))),
+        )
+    }
+}
+
+/// The ring `R[x1, …, xn]` of polynomials in a fixed variable list, as a [`Ring`] object, so
+/// that generic algorithms (matrices, Berkowitz, univariate polynomials with polynomial
+/// coefficients) run over it.
+///
+/// ```
+/// use hensel_lab::domain::{RationalField, Ring};
+/// use hensel_lab::poly::{MultiPolyRing, Vars};
+/// let ring = MultiPolyRing::new(RationalField, Vars::new(["a", "b"]).unwrap());
+/// let a = ring.var("a").unwrap();
+/// let s = ring.mul(&ring.add(&a, &ring.one()), &a);
+/// assert_eq!(ring.to_string(&s), "a^2 + a");
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct MultiPolyRing<R: Ring> {
+    base: R,
+    vars: Vars,
+}
+
+impl<R: Ring> MultiPolyRing<R> {
+    /// The ring of polynomials over `base` in `vars`.
+    pub fn new(base: R, vars: Vars) -> Self {
+        MultiPolyRing { base, vars }
+    }
+
+    /// The coefficient ring.
+    pub fn base(&self) -> &R {
+        &self.base
+    }
+
+    /// The variables.
+    pub fn vars(&self) -> &Vars {
+        &self.vars
+    }
+
+    /// The variable `name` as an element.
+    ///
+    /// # Errors
+    /// When `name` is not one of the ring's variables.
+    pub fn var(&self, name: &str) -> Result<MultiPoly<R>> {
+        MultiPoly::var(self.base.clone(), self.vars.clone(), name)
+    }
+
+    /// A constant from the base ring.
+    pub fn constant(&self, c: R::Element) -> MultiPoly<R> {
+        MultiPoly::constant(self.base.clone(), self.vars.clone(), c)
+    }
+}
+
+impl<R: Ring> Ring for MultiPolyRing<R> {
+    type Element = MultiPoly<R>;
+
+    fn name(&self) -> String {
+        format!("{}[{}]", self.base.name(), self.vars.names().join(","))
+    }
+    fn is_exact(&self) -> bool {
+        self.base.is_exact()
+    }
+    fn unit_roundoff(&self) -> Magnitude {
+        self.base.unit_roundoff()
+    }
+    fn zero(&self) -> MultiPoly<R> {
+        MultiPoly::zero(self.base.clone(), self.vars.clone())
+    }
+    fn one(&self) -> MultiPoly<R> {
+        self.constant(self.base.one())
+    }
+    fn from_i64(&self, n: i64) -> MultiPoly<R> {
+        self.constant(self.base.from_i64(n))
+    }
+    fn from_rational(&self, q: &rug::Rational) -> MultiPoly<R> {
+        self.constant(self.base.from_rational(q))
+    }
+    fn add(&self, a: &MultiPoly<R>, b: &MultiPoly<R>) -> MultiPoly<R> {
+        a.add(b)
+    }
+    fn sub(&self, a: &MultiPoly<R>, b: &MultiPoly<R>) -> MultiPoly<R> {
+        a.sub(b)
+    }
+    fn mul(&self, a: &MultiPoly<R>, b: &MultiPoly<R>) -> MultiPoly<R> {
+        a.mul(b)
+    }
+    fn neg(&self, a: &MultiPoly<R>) -> MultiPoly<R> {
+        a.neg()
+    }
+    fn is_zero(&self, a: &MultiPoly<R>) -> bool {
+        a.is_zero()
+    }
+    fn is_one(&self, a: &MultiPoly<R>) -> bool {
+        a.is_constant() && a.len() == 1 && self.base.is_one(&a.coeffs[0])
+    }
+    fn eq_exact(&self, a: &MultiPoly<R>, b: &MultiPoly<R>) -> bool {
+        a.eq_exact(b)
+    }
+    fn magnitude(&self, a: &MultiPoly<R>) -> Magnitude {
+        a.norm_max()
+    }
+    fn error_radius(&self, a: &MultiPoly<R>) -> Magnitude {
+        a.coeffs
+            .iter()
+            .map(|c| self.base.error_radius(c))
+            .fold(Magnitude::ZERO, Magnitude::max)
+    }
+    fn fmt_element(&self, a: &MultiPoly<R>, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{a}")
+    }
+    fn is_negative_for_display(&self, a: &MultiPoly<R>) -> bool {
+        a.len() == 1 && self.base.is_negative_for_display(&a.coeffs[0])
+    }
+    fn is_atomic_for_display(&self, a: &MultiPoly<R>) -> bool {
+        a.len() <= 1
+            && a.coeffs
+                .first()
+                .is_none_or(|c| self.base.is_atomic_for_display(c))
+    }
+}
