@@ -1,0 +1,74 @@
+//! Shared helpers of the integration tests: case counts and random inputs.
+#![allow(dead_code)]
+
+use hensel_lab::domain::RationalField;
+use hensel_lab::poly::{DensePoly, MultiPoly, Vars};
+use proptest::prelude::*;
+use rug::Rational;
+
+/// Proptest case count: `HENSEL_TEST_CASES` (default 48, small for a 2-core CI machine).
+pub fn cases() -> u32 {
+    std::env::var("HENSEL_TEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(48)
+}
+
+/// A proptest configuration with [`cases`] cases, scaled by `factor`.
+pub fn config(factor: f64) -> ProptestConfig {
+    ProptestConfig {
+        cases: ((cases() as f64 * factor).ceil() as u32).max(1),
+        ..ProptestConfig::default()
+    }
+}
+
+/// A small random rational `n/d`.
+pub fn rational() -> impl Strategy<Value = Rational> {
+    (-1000i64..=1000, 1u32..=60).prop_map(|(n, d)| Rational::from((n, d)))
+}
+
+/// A non-zero random rational.
+pub fn nonzero_rational() -> impl Strategy<Value = Rational> {
+    rational().prop_filter("non-zero", |q| *q.numer() != 0)
+}
+
+/// A random dense polynomial over Q of degree < `max_len`.
+pub fn dense_q(max_len: usize) -> impl Strategy<Value = DensePoly<RationalField>> {
+    prop::collection::vec(rational(), 0..max_len).prop_map(|c| DensePoly::new(RationalField, c))
+}
+
+/// A random dense polynomial over Q of degree exactly `min_deg..max_deg` (non-zero leading
+/// coefficient).
+pub fn dense_q_deg(
+    min_deg: usize,
+    max_deg: usize,
+) -> impl Strategy<Value = DensePoly<RationalField>> {
+    (
+        prop::collection::vec(rational(), min_deg..=max_deg),
+        nonzero_rational(),
+    )
+        .prop_map(|(mut c, lead)| {
+            c.push(lead);
+            DensePoly::new(RationalField, c)
+        })
+}
+
+/// A random sparse polynomial over Q in the given variables.
+pub fn multi_q(
+    names: &'static [&'static str],
+    max_terms: usize,
+    max_exp: u32,
+) -> impl Strategy<Value = MultiPoly<RationalField>> {
+    let n = names.len();
+    prop::collection::vec(
+        (prop::collection::vec(0..=max_exp, n), rational()),
+        0..=max_terms,
+    )
+    .prop_map(move |terms| {
+        MultiPoly::from_terms(
+            RationalField,
+            Vars::new(names.iter().copied()).unwrap(),
+            terms,
+        )
+    })
+}
