@@ -285,13 +285,19 @@ mod tests {
         for &x in &[1.0, 0.75, 3.0, 1e-310, 1e300, f64::MIN_POSITIVE] {
             let (m, e) = frexp(x);
             assert!((0.5..1.0).contains(&m), "{x}: {m}");
-            assert_eq!(m * 2f64.powi(e as i32), x);
+            let exact = rug::Rational::from_f64(m).unwrap();
+            let scaled = if e >= 0 {
+                exact << e as u32
+            } else {
+                exact >> (-e) as u32
+            };
+            assert_eq!(scaled, rug::Rational::from_f64(x).unwrap());
         }
     }
 
     #[test]
     fn rational_magnitude_beyond_f64_range() {
-        let q = rug::Rational::from((1, rug::Integer::from(10).pow(400)));
+        let q = rug::Rational::from((1, rug::Integer::from(rug::Integer::u_pow_u(10, 400))));
         assert!((Magnitude::from_rational(&q).log10() + 400.0).abs() < 1e-9);
     }
 

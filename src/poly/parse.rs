@@ -351,14 +351,16 @@ fn lex(text: &str) -> Result<Vec<Token>> {
     Ok(tokens)
 }
 
+/// The syntax tree. Sums and products are n-ary (flat), so the tree depth is bounded by the
+/// nesting of parentheses and unary signs ([`MAX_DEPTH`]), never by the length of the input.
 #[derive(Debug)]
 enum Ast {
     Num(Rational),
     Var(String, usize, usize),
-    Add(Box<Ast>, Box<Ast>),
-    Sub(Box<Ast>, Box<Ast>),
-    Mul(Box<Ast>, Box<Ast>, usize, usize),
-    Div(Box<Ast>, Box<Ast>, usize, usize),
+    /// `t0 ± t1 ± …`: (negated?, term)
+    Sum(Vec<(bool, Ast)>),
+    /// `f0 (* | /) f1 …`: (is division?, factor, line, column of the operator)
+    Product(Box<Ast>, Vec<(bool, Ast, usize, usize)>),
     Neg(Box<Ast>),
     Pow(Box<Ast>, u64, usize, usize),
 }
@@ -394,39 +396,32 @@ impl Parser<'_> {
     }
 
     fn sum(&mut self, depth: usize) -> Result<Ast> {
-        let mut left = self.product(depth)?;
+        let first = self.product(depth)?;
+        let mut terms = vec![(false, first)];
         loop {
-            match self.peek().kind {
-                Tok::Plus => {
-                    self.next();
-                    let right = self.product(depth)?;
-                    left = Ast::Add(Box::new(left), Box::new(right));
-                }
-                Tok::Minus => {
-                    self.next();
-                    let right = self.product(depth)?;
-                    left = Ast::Sub(Box::new(left), Box::new(right));
-                }
-                _ => return Ok(left),
-            }
+            let negated = match self.peek().kind {
+                Tok::Plus => false,
+                Tok::Minus => true,
+                _ => break,
+            };
+            self.next();
+            terms.push((negated, self.product(depth)?));
         }
+        Ok(if terms.len() == 1 {
+            terms.pop().expect("one term").1
+        } else {
+            Ast::Sum(terms)
+        })
     }
 
     fn product(&mut self, depth: usize) -> Result<Ast> {
-        let mut left = self.unary(depth)?;
+        let first = self.unary(depth)?;
+        let mut rest = Vec::new();
         loop {
             let t = self.peek().clone();
-            match t.kind {
-                Tok::Star => {
-                    self.next();
-                    let right = self.unary(depth)?;
-                    left = Ast::Mul(Box::new(left), Box::new(right), t.line, t.col);
-                }
-                Tok::Slash => {
-                    self.next();
-                    let right = self.unary(depth)?;
-                    left = Ast::Div(Box::new(left), Box::new(right), t.line, t.col);
-                }
+            let is_div = match t.kind {
+                Tok::Star => false,
+                Tok::Slash => true,
                 Tok::Num(_) | Tok::Ident(_) | Tok::LParen => {
                     return Err(Error::parse(
                         t.line,
@@ -437,9 +432,16 @@ impl Parser<'_> {
                         ),
                     ));
                 }
-                _ => return Ok(left),
-            }
+                _ => break,
+            };
+            self.next();
+            rest.push((is_div, self.unary(depth)?, t.line, t.col));
         }
+        Ok(if rest.is_empty() {
+            first
+        } else {
+            Ast::Product(Box::new(first), rest)
+        })
     }
 
     fn unary(&mut self, depth: usize) -> Result<Ast> {
@@ -553,9 +555,10 @@ impl Ast {
         match self {
             Ast::Num(_) | Ast::Var(..) => vec![],
             Ast::Neg(a) | Ast::Pow(a, ..) => vec![a],
-            Ast::Add(a, b) | Ast::Sub(a, b) | Ast::Mul(a, b, ..) | Ast::Div(a, b, ..) => {
-                vec![a, b]
-            }
+            Ast::Sum(terms) => terms.iter().map(|(_, t)| t).collect(),
+            Ast::Product(first, rest) => std::iter::once(&**first)
+                .chain(rest.iter().map(|(_, f, ..)| f))
+                .collect(),
         }
     }
 
@@ -593,40 +596,26 @@ impl Ast {
         Ok(match self {
             Ast::Num(r) => MultiPoly::constant(q, vars.clone(), r.clone()),
             Ast::Var(n, ..) => MultiPoly::var(q, vars.clone(), n)?,
-            Ast::Add(a, b) => a.eval(vars)?.add(&b.eval(vars)?),
-            Ast::Sub(a, b) => a.eval(vars)?.sub(&b.eval(vars)?),
-            Ast::Neg(a) => a.eval(vars)?.neg(),
-            Ast::Mul(a, b, line, col) => {
-                let (x, y) = (a.eval(vars)?, b.eval(vars)?);
-                let terms = x.len() as f64 * y.len() as f64;
-                let bits = (max_bits(&x) + max_bits(&y)) * terms;
-                if terms > MAX_TERMS * 50.0 || bits > MAX_BITS {
-                    return Err(Error::parse(
-                        *line,
-                        *col,
-                        format!(
-                            "this product is too large to expand ({} × {} terms)",
-                            x.len(),
-                            y.len()
-                        ),
-                    ));
+            Ast::Sum(terms) => {
+                let mut acc = MultiPoly::zero(q, vars.clone());
+                for (negated, t) in terms {
+                    let v = t.eval(vars)?;
+                    acc = if *negated { acc.sub(&v) } else { acc.add(&v) };
                 }
-                x.mul(&y)
+                acc
             }
-            Ast::Div(a, b, line, col) => {
-                let (x, y) = (a.eval(vars)?, b.eval(vars)?);
-                if !y.is_constant() {
-                    return Err(Error::parse(
-                        *line,
-                        *col,
-                        "division by a non-constant polynomial; only division by a constant is supported",
-                    ));
+            Ast::Neg(a) => a.eval(vars)?.neg(),
+            Ast::Product(first, rest) => {
+                let mut acc = first.eval(vars)?;
+                for (is_div, f, line, col) in rest {
+                    let y = f.eval(vars)?;
+                    acc = if *is_div {
+                        divide_by_constant(&acc, &y, *line, *col)?
+                    } else {
+                        checked_mul(&acc, &y, *line, *col)?
+                    };
                 }
-                let c = y.constant_term();
-                let inv = q
-                    .try_inv(&c)
-                    .map_err(|_| Error::parse(*line, *col, "division by zero"))?;
-                x.scale(&inv)
+                acc
             }
             Ast::Pow(a, n, line, col) => {
                 let x = a.eval(vars)?;
@@ -635,6 +624,47 @@ impl Ast {
             }
         })
     }
+}
+
+fn checked_mul(
+    x: &MultiPoly<RationalField>,
+    y: &MultiPoly<RationalField>,
+    line: usize,
+    col: usize,
+) -> Result<MultiPoly<RationalField>> {
+    let terms = x.len() as f64 * y.len() as f64;
+    let bits = (max_bits(x) + max_bits(y)) * terms;
+    if terms > MAX_TERMS * 50.0 || bits > MAX_BITS {
+        return Err(Error::parse(
+            line,
+            col,
+            format!(
+                "this product is too large to expand ({} × {} terms)",
+                x.len(),
+                y.len()
+            ),
+        ));
+    }
+    Ok(x.mul(y))
+}
+
+fn divide_by_constant(
+    x: &MultiPoly<RationalField>,
+    y: &MultiPoly<RationalField>,
+    line: usize,
+    col: usize,
+) -> Result<MultiPoly<RationalField>> {
+    if !y.is_constant() {
+        return Err(Error::parse(
+            line,
+            col,
+            "division by a non-constant polynomial; only division by a constant is supported",
+        ));
+    }
+    let inv = RationalField
+        .try_inv(&y.constant_term())
+        .map_err(|_| Error::parse(line, col, "division by zero"))?;
+    Ok(x.scale(&inv))
 }
 
 fn max_bits(p: &MultiPoly<RationalField>) -> f64 {
