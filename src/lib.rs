@@ -13,10 +13,12 @@
 //! * [`poly`] — dense univariate and sparse multivariate polynomials, truncated multivariate
 //!   power series, the text format.
 //! * [`error`] — the one error type.
+//! * [`algorithms`] — GCDs, certified univariate roots.
 //! * [`cli`] — the command-line layer (field specifications, output conventions).
 
 #![warn(missing_docs)]
 
+pub mod algorithms;
 pub mod cli;
 pub mod domain;
 pub mod error;

@@ -1,0 +1,4 @@
+//! Algorithms over the generic domains: greatest common divisors, root finding.
+
+pub mod gcd;
+pub mod roots;

@@ -1,0 +1,1 @@
+//! Univariate polynomial roots with certified inclusion discs.
