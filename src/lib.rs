@@ -14,6 +14,8 @@
 //!   power series, the text format.
 //! * [`error`] — the one error type.
 //! * [`algorithms`] — GCDs, certified univariate roots.
+//! * [`matrix`] — matrices over any ring, characteristic polynomials, block structure.
+//! * [`model`] — the aircraft control model and its characteristic polynomial.
 //! * [`cli`] — the command-line layer (field specifications, output conventions).
 
 #![warn(missing_docs)]
@@ -22,6 +24,8 @@ pub mod algorithms;
 pub mod cli;
 pub mod domain;
 pub mod error;
+pub mod matrix;
+pub mod model;
 pub mod poly;
 
 pub use error::{Error, Result};

@@ -1,0 +1,174 @@
+//! Block-triangular structure of a square matrix, and the factorisation of the characteristic
+//! polynomial that it gives.
+//!
+//! Draw an edge `i → j` for every structurally non-zero off-diagonal entry `A[i][j]`. The
+//! strongly connected components of that graph, listed so that every edge goes from an
+//! earlier component to the same or a later one, are the diagonal blocks of a symmetric
+//! permutation `P·A·Pᵀ` that is block upper triangular; then
+//! `det(x·I − A) = ∏ det(x·I − A[B, B])` over the blocks B, exactly. For the aircraft matrix
+//! this finds the lateral and longitudinal blocks, so `C = Lat · Lon`.
+
+use super::Matrix;
+use super::charpoly::charpoly_berkowitz;
+use crate::domain::Ring;
+use crate::error::Result;
+use crate::poly::DensePoly;
+
+/// The diagonal blocks of a block-triangular form.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct BlockStructure {
+    /// The blocks (0-based state indices, increasing within a block), ordered so that the
+    /// permuted matrix is block upper triangular.
+    pub blocks: Vec<Vec<usize>>,
+    /// True when no entry couples two different blocks (block diagonal, not just triangular).
+    pub is_block_diagonal: bool,
+}
+
+impl BlockStructure {
+    /// The permutation (new position → old index) that lists the blocks one after another.
+    pub fn permutation(&self) -> Vec<usize> {
+        self.blocks.iter().flatten().copied().collect()
+    }
+}
+
+/// Finds the finest block-triangular structure (Tarjan's strongly connected components,
+/// O(n²) for a dense pattern).
+///
+/// ```
+/// use hensel_lab::domain::{RationalField, Ring};
+/// use hensel_lab::matrix::{Matrix, blocks::block_structure};
+/// let q = RationalField;
+/// let (o, z) = (q.one(), q.zero());
+/// // couples 0 ↔ 2 and 1 → 2 only: blocks {1}, {0, 2}
+/// let a = Matrix::from_rows(q, vec![
+///     vec![z.clone(), z.clone(), o.clone()],
+///     vec![z.clone(), o.clone(), o.clone()],
+///     vec![o.clone(), z.clone(), z.clone()],
+/// ]).unwrap();
+/// let s = block_structure(&a);
+/// assert_eq!(s.blocks, vec![vec![1], vec![0, 2]]);
+/// assert!(!s.is_block_diagonal);
+/// ```
+///
+/// # Panics
+/// If the matrix is not square (a programmer error).
+pub fn block_structure<R: Ring>(a: &Matrix<R>) -> BlockStructure {
+    assert!(a.is_square(), "block structure of a non-square matrix");
+    let n = a.rows();
+    let r = a.ring();
+    let adj: Vec<Vec<usize>> = (0..n)
+        .map(|i| {
+            (0..n)
+                .filter(|&j| j != i && !r.is_zero(a.get(i, j)))
+                .collect()
+        })
+        .collect();
+    let mut comps = tarjan(&adj);
+    comps.reverse(); // Tarjan emits sinks first; edges must go from earlier to later blocks
+    for c in &mut comps {
+        c.sort_unstable();
+    }
+    let mut block_of = vec![0usize; n];
+    for (b, c) in comps.iter().enumerate() {
+        for &i in c {
+            block_of[i] = b;
+        }
+    }
+    let is_block_diagonal = (0..n).all(|i| adj[i].iter().all(|&j| block_of[i] == block_of[j]));
+    BlockStructure {
+        blocks: comps,
+        is_block_diagonal,
+    }
+}
+
+/// Iterative Tarjan: strongly connected components in reverse topological order.
+fn tarjan(adj: &[Vec<usize>]) -> Vec<Vec<usize>> {
+    let n = adj.len();
+    let mut index = vec![usize::MAX; n];
+    let mut low = vec![0usize; n];
+    let mut on_stack = vec![false; n];
+    let mut stack = Vec::new();
+    let mut comps = Vec::new();
+    let mut counter = 0;
+    for root in 0..n {
+        if index[root] != usize::MAX {
+            continue;
+        }
+        let mut call: Vec<(usize, usize)> = vec![(root, 0)];
+        index[root] = counter;
+        low[root] = counter;
+        counter += 1;
+        stack.push(root);
+        on_stack[root] = true;
+        while let Some(&mut (v, ref mut next)) = call.last_mut() {
+            if *next < adj[v].len() {
+                let w = adj[v][*next];
+                *next += 1;
+                if index[w] == usize::MAX {
+                    index[w] = counter;
+                    low[w] = counter;
+                    counter += 1;
+                    stack.push(w);
+                    on_stack[w] = true;
+                    call.push((w, 0));
+                } else if on_stack[w] {
+                    low[v] = low[v].min(index[w]);
+                }
+            } else {
+                call.pop();
+                if let Some(&(parent, _)) = call.last() {
+                    low[parent] = low[parent].min(low[v]);
+                }
+                if low[v] == index[v] {
+                    let mut comp = Vec::new();
+                    loop {
+                        let w = stack.pop().expect("v is on the stack");
+                        on_stack[w] = false;
+                        comp.push(w);
+                        if w == v {
+                            break;
+                        }
+                    }
+                    comps.push(comp);
+                }
+            }
+        }
+    }
+    comps
+}
+
+/// One diagonal block and its characteristic polynomial.
+#[derive(Clone, Debug)]
+pub struct BlockFactor<R: Ring> {
+    /// The block's state indices (0-based).
+    pub indices: Vec<usize>,
+    /// `det(x·I − A[B, B])`.
+    pub charpoly: DensePoly<R>,
+}
+
+/// The characteristic polynomial as the exact product of the blocks' characteristic
+/// polynomials (Berkowitz on each block).
+///
+/// # Errors
+/// When `a` is not square.
+pub fn charpoly_by_blocks<R: Ring>(a: &Matrix<R>) -> Result<(BlockStructure, Vec<BlockFactor<R>>)> {
+    if !a.is_square() {
+        return Err(crate::Error::invalid(format!(
+            "the characteristic polynomial needs a square matrix, not {}×{}",
+            a.rows(),
+            a.cols()
+        )));
+    }
+    let s = block_structure(a);
+    let factors = s
+        .blocks
+        .iter()
+        .map(|b| {
+            Ok(BlockFactor {
+                indices: b.clone(),
+                charpoly: charpoly_berkowitz(&a.submatrix(b, b))?,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok((s, factors))
+}

@@ -1,0 +1,329 @@
+//! Aircraft files (TOML, format 1): physical data, flight condition and the paper's printed
+//! constants. See `data/aircraft/paper.toml` for the annotated reference file and
+//! `docs/model.md` for the meaning of every key.
+//!
+//! Numbers are read **exactly**: a TOML float is taken as the shortest decimal that reads back
+//! to it (so `0.11` is 11/100), and the `[constants]` are decimal strings (`"0.315"` = 63/200).
+//! A scenario is a copy of the file with some values changed — for a damaged tail, a smaller
+//! `tail_area`.
+
+use crate::domain::parse_decimal;
+use crate::error::{Error, Result};
+use rug::Rational;
+use std::path::Path;
+
+/// The paper's aircraft, embedded in the binary (`data/aircraft/paper.toml`).
+pub const PAPER_AIRCRAFT_TOML: &str = include_str!("../../data/aircraft/paper.toml");
+
+/// Names of the 12 model constants, in the order used everywhere (files, reports, symbols).
+pub const CONSTANT_NAMES: [&str; 12] = [
+    "Lp", "Dp", "T2p", "Php", "Pvp", "Ap", "Qo", "Qh", "Qv", "Qvv", "Fac", "Fas",
+];
+
+/// Physical data (4.4), (4.5), SI units, as exact rationals.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Physical {
+    /// M [kg].
+    pub mass: Rational,
+    /// S_w [m²].
+    pub wing_area: Rational,
+    /// S_B [m²] (not used by the linear model: D0 comes from `drag_to_lift`).
+    pub body_area: Rational,
+    /// S_p [m²], horizontal and vertical tail.
+    pub tail_area: Rational,
+    /// l_w [m].
+    pub wing_arm: Rational,
+    /// l_E [m] (vector b only).
+    pub engine_arm: Rational,
+    /// l_D [m] (vector b only).
+    pub drag_arm: Rational,
+    /// l_T [m].
+    pub tail_arm: Rational,
+    /// l_v [m].
+    pub vertical_tail_arm: Rational,
+    /// λ [degrees].
+    pub sweep_deg: Rational,
+    /// I_φ [kg m²].
+    pub inertia_roll: Rational,
+    /// I_θ [kg m²].
+    pub inertia_pitch: Rational,
+    /// I_ψ [kg m²].
+    pub inertia_yaw: Rational,
+    /// dC_L/dα [1/degree].
+    pub lift_slope_per_deg: Rational,
+    /// S_F [m²], both flaps.
+    pub flap_area: Rational,
+    /// α_F [rad].
+    pub flap_angle_rad: Rational,
+    /// l_F [m] (vector b only).
+    pub flap_arm: Rational,
+    /// l_B [m] (vector b only).
+    pub flap_pitch_arm: Rational,
+}
+
+/// The flight condition (section 4.1).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Flight {
+    /// ρ [kg/m³].
+    pub air_density: Rational,
+    /// V0 [m/s].
+    pub airspeed: Rational,
+    /// g [m/s²].
+    pub gravity: Rational,
+    /// D0/L0 (level flight with T = D0).
+    pub drag_to_lift: Rational,
+}
+
+/// The 12 constants of the matrix, as exact rationals, in [`CONSTANT_NAMES`] order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelConstants {
+    /// Values in [`CONSTANT_NAMES`] order.
+    pub values: [Rational; 12],
+}
+
+impl ModelConstants {
+    /// The value of a constant by name.
+    pub fn get(&self, name: &str) -> Option<&Rational> {
+        CONSTANT_NAMES
+            .iter()
+            .position(|n| *n == name)
+            .map(|i| &self.values[i])
+    }
+
+    /// `(name, value)` pairs in order.
+    pub fn iter(&self) -> impl Iterator<Item = (&'static str, &Rational)> {
+        CONSTANT_NAMES.iter().copied().zip(self.values.iter())
+    }
+}
+
+/// An aircraft file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Aircraft {
+    /// Short name.
+    pub name: String,
+    /// One-line description.
+    pub description: String,
+    /// Physical data.
+    pub physical: Physical,
+    /// Flight condition.
+    pub flight: Flight,
+    /// The printed constants (`[constants]`).
+    pub printed: ModelConstants,
+}
+
+impl Aircraft {
+    /// The paper's aircraft (the embedded file).
+    ///
+    /// ```
+    /// use hensel_lab::model::Aircraft;
+    /// let a = Aircraft::paper();
+    /// assert_eq!(a.printed.get("Lp").unwrap(), &rug::Rational::from((11, 10)));
+    /// ```
+    pub fn paper() -> Self {
+        Aircraft::from_toml(PAPER_AIRCRAFT_TOML, "data/aircraft/paper.toml")
+            .expect("the embedded aircraft file is valid")
+    }
+
+    /// Reads an aircraft file.
+    ///
+    /// # Errors
+    /// [`Error::Io`] when the file cannot be read; [`Error::InvalidInput`] naming the file and
+    /// the field for bad or missing fields.
+    pub fn from_file(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Aircraft::from_toml(&text, &path.display().to_string())
+    }
+
+    /// Parses aircraft TOML text; `origin` names the source in errors.
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] naming the field (and the TOML position for syntax errors).
+    pub fn from_toml(text: &str, origin: &str) -> Result<Self> {
+        let doc: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| Error::invalid(format!("{origin}: {e}")))?;
+        let ctx = Ctx { origin, doc: &doc };
+        let format = ctx.integer("format")?;
+        if format != 1 {
+            return Err(Error::invalid(format!(
+                "{origin}: field 'format' is {format}; this version reads format 1"
+            )));
+        }
+        let p = |k: &str| ctx.positive("physical", k);
+        let physical = Physical {
+            mass: p("mass")?,
+            wing_area: p("wing_area")?,
+            body_area: ctx.non_negative("physical", "body_area")?,
+            tail_area: ctx.non_negative("physical", "tail_area")?,
+            wing_arm: p("wing_arm")?,
+            engine_arm: ctx.non_negative("physical", "engine_arm")?,
+            drag_arm: ctx.non_negative("physical", "drag_arm")?,
+            tail_arm: p("tail_arm")?,
+            vertical_tail_arm: ctx.non_negative("physical", "vertical_tail_arm")?,
+            sweep_deg: ctx.number("physical", "sweep_deg")?,
+            inertia_roll: p("inertia_roll")?,
+            inertia_pitch: p("inertia_pitch")?,
+            inertia_yaw: p("inertia_yaw")?,
+            lift_slope_per_deg: p("lift_slope_per_deg")?,
+            flap_area: ctx.non_negative("physical", "flap_area")?,
+            flap_angle_rad: ctx.number("physical", "flap_angle_rad")?,
+            flap_arm: ctx.non_negative("physical", "flap_arm")?,
+            flap_pitch_arm: ctx.non_negative("physical", "flap_pitch_arm")?,
+        };
+        let f = |k: &str| ctx.positive("flight", k);
+        let flight = Flight {
+            air_density: f("air_density")?,
+            airspeed: f("airspeed")?,
+            gravity: f("gravity")?,
+            drag_to_lift: f("drag_to_lift")?,
+        };
+        let mut values: [Rational; 12] = Default::default();
+        for (i, name) in CONSTANT_NAMES.iter().enumerate() {
+            values[i] = ctx.decimal_string("constants", name)?;
+        }
+        Ok(Aircraft {
+            name: ctx.string("name")?,
+            description: ctx.optional_string("description").unwrap_or_default(),
+            physical,
+            flight,
+            printed: ModelConstants { values },
+        })
+    }
+}
+
+struct Ctx<'a> {
+    origin: &'a str,
+    doc: &'a toml::Table,
+}
+
+impl Ctx<'_> {
+    fn missing(&self, what: &str) -> Error {
+        Error::invalid(format!("{}: missing field '{what}'", self.origin))
+    }
+
+    fn bad(&self, what: &str, why: &str) -> Error {
+        Error::invalid(format!("{}: field '{what}' {why}", self.origin))
+    }
+
+    fn integer(&self, key: &str) -> Result<i64> {
+        match self.doc.get(key) {
+            None => Err(self.missing(key)),
+            Some(toml::Value::Integer(i)) => Ok(*i),
+            Some(_) => Err(self.bad(key, "must be an integer")),
+        }
+    }
+
+    fn string(&self, key: &str) -> Result<String> {
+        match self.doc.get(key) {
+            None => Err(self.missing(key)),
+            Some(toml::Value::String(s)) => Ok(s.clone()),
+            Some(_) => Err(self.bad(key, "must be a string")),
+        }
+    }
+
+    fn optional_string(&self, key: &str) -> Option<String> {
+        self.doc
+            .get(key)
+            .and_then(|v| v.as_str())
+            .map(str::to_string)
+    }
+
+    fn table(&self, section: &str) -> Result<&toml::Table> {
+        match self.doc.get(section) {
+            None => Err(self.missing(&format!("[{section}]"))),
+            Some(toml::Value::Table(t)) => Ok(t),
+            Some(_) => Err(self.bad(section, "must be a table")),
+        }
+    }
+
+    fn number(&self, section: &str, key: &str) -> Result<Rational> {
+        let what = format!("{section}.{key}");
+        let value = self
+            .table(section)?
+            .get(key)
+            .ok_or_else(|| self.missing(&what))?;
+        match value {
+            toml::Value::Integer(i) => Ok(Rational::from(*i)),
+            toml::Value::Float(x) if x.is_finite() => {
+                // the shortest decimal that reads back to x: what the user wrote
+                parse_signed_decimal(&format!("{x:?}")).map_err(|m| self.bad(&what, &m))
+            }
+            toml::Value::Float(_) => Err(self.bad(&what, "must be a finite number")),
+            toml::Value::String(s) => parse_signed_decimal(s.trim())
+                .map_err(|m| self.bad(&what, &format!("is not a number: {m}"))),
+            _ => Err(self.bad(&what, "must be a number")),
+        }
+    }
+
+    fn positive(&self, section: &str, key: &str) -> Result<Rational> {
+        let v = self.number(section, key)?;
+        if v <= 0 {
+            return Err(self.bad(&format!("{section}.{key}"), "must be positive"));
+        }
+        Ok(v)
+    }
+
+    fn non_negative(&self, section: &str, key: &str) -> Result<Rational> {
+        let v = self.number(section, key)?;
+        if v < 0 {
+            return Err(self.bad(&format!("{section}.{key}"), "must not be negative"));
+        }
+        Ok(v)
+    }
+
+    fn decimal_string(&self, section: &str, key: &str) -> Result<Rational> {
+        let what = format!("{section}.{key}");
+        match self.table(section)?.get(key) {
+            None => Err(self.missing(&what)),
+            Some(toml::Value::String(s)) => parse_signed_decimal(s.trim())
+                .map_err(|m| self.bad(&what, &format!("is not a decimal number: {m}"))),
+            Some(toml::Value::Integer(i)) => Ok(Rational::from(*i)),
+            Some(toml::Value::Float(x)) if x.is_finite() => {
+                parse_signed_decimal(&format!("{x:?}")).map_err(|m| self.bad(&what, &m))
+            }
+            Some(_) => Err(self.bad(&what, "must be a decimal string such as \"0.315\"")),
+        }
+    }
+}
+
+/// A decimal with an optional sign, exactly.
+fn parse_signed_decimal(s: &str) -> std::result::Result<Rational, String> {
+    match s.strip_prefix('-') {
+        Some(rest) => parse_decimal(rest).map(|q| -q),
+        None => parse_decimal(s.strip_prefix('+').unwrap_or(s)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn embedded_file_reads_exactly() {
+        let a = Aircraft::paper();
+        assert_eq!(a.physical.lift_slope_per_deg, Rational::from((11, 100)));
+        assert_eq!(a.physical.inertia_roll, Rational::from(18_000_000));
+        assert_eq!(a.printed.get("Fas").unwrap(), &Rational::from((67, 10000)));
+        assert_eq!(a.printed.get("T2p").unwrap(), &Rational::from((1, 500)));
+    }
+
+    #[test]
+    fn errors_name_the_field() {
+        let bad = PAPER_AIRCRAFT_TOML.replace("mass = 250000.0", "mass = -1.0");
+        let e = Aircraft::from_toml(&bad, "x.toml").unwrap_err().to_string();
+        assert!(e.contains("physical.mass") && e.contains("positive"), "{e}");
+        let bad = PAPER_AIRCRAFT_TOML.replace("Qh = \"14.8\"", "Qh = \"14,8\"");
+        let e = Aircraft::from_toml(&bad, "x.toml").unwrap_err().to_string();
+        assert!(e.contains("constants.Qh"), "{e}");
+        let bad = PAPER_AIRCRAFT_TOML.replace("airspeed = 250.0", "");
+        let e = Aircraft::from_toml(&bad, "x.toml").unwrap_err().to_string();
+        assert!(e.contains("missing field 'flight.airspeed'"), "{e}");
+        let e = Aircraft::from_toml("format = 1\nname = [", "y.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("y.toml"), "{e}");
+    }
+}
