@@ -2,6 +2,7 @@
 
 use clap::{Parser, Subcommand};
 use hensel_lab::cli::{self, ExpandArgs, FieldSpec};
+use hensel_lab::model::ConstantSet;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -33,6 +34,51 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Show the aircraft model: constants (used, printed, derived) and the entries of A and b.
+    Model {
+        /// An aircraft file (default: the paper's aircraft, embedded).
+        #[arg(long, value_name = "FILE")]
+        aircraft: Option<PathBuf>,
+        /// Which constants drive the matrix: the paper's printed ones or those derived from the
+        /// physical data.
+        #[arg(long, default_value = "paper", value_parser = parse_constant_set)]
+        constants: ConstantSet,
+        /// Keep the 12 aircraft constants as symbols.
+        #[arg(long)]
+        symbolic: bool,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Characteristic polynomial: of the aircraft, C = det(X*I - A)/X with its block factors,
+    /// or of any polynomial matrix given in a file, det(x*I - A).
+    Charpoly {
+        /// An aircraft file (default: the paper's aircraft, embedded).
+        #[arg(long, value_name = "FILE")]
+        aircraft: Option<PathBuf>,
+        /// Which constants drive the matrix (paper or derived).
+        #[arg(long, value_parser = parse_constant_set)]
+        constants: Option<ConstantSet>,
+        /// Substitute values, e.g. alpha_m0=1/1000,e_plus=0,f_plus=0.
+        #[arg(long, value_name = "NAME=VALUE,...")]
+        at: Option<String>,
+        /// Keep the aircraft constants as symbols.
+        #[arg(long)]
+        symbolic: bool,
+        /// A matrix file: first line "R C", then R lines of C entries separated by ", ".
+        #[arg(long, value_name = "FILE")]
+        matrix: Option<PathBuf>,
+        /// The characteristic variable for --matrix (default x).
+        #[arg(long)]
+        var: Option<String>,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+fn parse_constant_set(s: &str) -> Result<ConstantSet, String> {
+    s.parse().map_err(|e: hensel_lab::Error| e.to_string())
 }
 
 fn parse_field(s: &str) -> Result<FieldSpec, String> {
@@ -50,6 +96,34 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
         } => {
             let text = cli::expression_source(expr.as_deref(), file.as_deref())?;
             let (out, value) = cli::expand(&ExpandArgs { text, field, vars })?;
+            Ok((out, value, json))
+        }
+        Command::Model {
+            aircraft,
+            constants,
+            symbolic,
+            json,
+        } => {
+            let (out, value) = cli::model_command(aircraft.as_deref(), constants, symbolic)?;
+            Ok((out, value, json))
+        }
+        Command::Charpoly {
+            aircraft,
+            constants,
+            at,
+            symbolic,
+            matrix,
+            var,
+            json,
+        } => {
+            let (out, value) = cli::charpoly_command(&cli::CharpolyArgs {
+                aircraft: aircraft.as_deref(),
+                constants,
+                symbolic,
+                matrix: matrix.as_deref(),
+                var: var.as_deref(),
+                at: at.as_deref(),
+            })?;
             Ok((out, value, json))
         }
     }

@@ -4,9 +4,11 @@
 
 mod expand;
 mod field_spec;
+mod model;
 
 pub use expand::{ExpandArgs, expand};
 pub use field_spec::FieldSpec;
+pub use model::{CONSTANT_SYMBOLS, CharpolyArgs, charpoly_command, load_aircraft, model_command};
 
 use crate::error::{Error, Result};
 use std::path::Path;

@@ -41,7 +41,7 @@ pub use f64_field::F64Field;
 pub use magnitude::Magnitude;
 pub use mpfr::MpfrField;
 pub use num_rational::BigRationalField;
-pub use rational::{RationalField, parse_decimal};
+pub use rational::{RationalField, parse_decimal, rational_to_decimal};
 pub use zero_test::{Decision, ZeroTest};
 
 use crate::error::{Error, Result};

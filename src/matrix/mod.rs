@@ -9,6 +9,9 @@
 
 pub mod blocks;
 pub mod charpoly;
+mod parse;
+
+pub use parse::{MAX_DIMENSION, parse_matrix};
 
 use crate::domain::{ConvertExact, Ring, convert};
 use crate::error::{Error, Result};

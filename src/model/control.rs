@@ -165,6 +165,7 @@ fn symbol_vars(extra: &[&str]) -> Result<Vars> {
 /// Builds the model of an aircraft.
 ///
 /// ```
+/// use hensel_lab::domain::Ring;
 /// use hensel_lab::model::{Aircraft, ConstantSet, build_model};
 /// let m = build_model(&Aircraft::paper(), ConstantSet::Paper, false).unwrap();
 /// assert_eq!(m.a.ring().to_string(m.a.get(0, 0)), "-39/5000"); // −2D'

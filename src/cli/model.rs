@@ -1,0 +1,248 @@
+//! `hensel-lab model` and `hensel-lab charpoly`.
+
+use crate::domain::{RationalField, Ring};
+use crate::error::Result;
+use crate::matrix::blocks::charpoly_by_blocks;
+use crate::matrix::parse_matrix;
+use crate::model::control::{CHAR_VAR, STATE_NAMES};
+use crate::model::{
+    Aircraft, CONSTANT_NAMES, ConstantSet, ControlModel, ModelCharpoly, build_model,
+    model_charpoly, parse_assignments, substitute_values,
+};
+use crate::poly::MultiPoly;
+use serde_json::{Value, json};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The paper's symbols for the constant names, for reports.
+pub const CONSTANT_SYMBOLS: [&str; 12] = [
+    "L'", "D'", "T'_2", "P'_h", "P'_v", "A'", "Q'_o", "Q'_h", "Q'_v", "Q''_v", "F_ac", "F_as",
+];
+
+/// Loads the aircraft file, or the embedded paper aircraft.
+///
+/// # Errors
+/// When the file cannot be read or is malformed (the error names the field).
+pub fn load_aircraft(path: Option<&Path>) -> Result<Aircraft> {
+    match path {
+        Some(p) => Aircraft::from_file(p),
+        None => Ok(Aircraft::paper()),
+    }
+}
+
+/// A rational as a decimal: exact when it terminates, else 15 significant digits.
+fn decimal(q: &rug::Rational) -> String {
+    crate::domain::rational_to_decimal(q)
+        .unwrap_or_else(|| rug::Float::with_val(64, q).to_string_radix(10, Some(15)))
+}
+
+/// `model`: the constants (used, printed, derived) and the matrix entries.
+///
+/// # Errors
+/// As [`load_aircraft`].
+pub fn model_command(
+    aircraft: Option<&Path>,
+    set: ConstantSet,
+    symbolic: bool,
+) -> Result<(String, Value)> {
+    let a = load_aircraft(aircraft)?;
+    let m = build_model(&a, set, symbolic)?;
+    let ring = m.a.ring();
+    let constants: Vec<Value> = CONSTANT_NAMES
+        .iter()
+        .enumerate()
+        .map(|(i, name)| {
+            json!({
+                "name": name,
+                "symbol": CONSTANT_SYMBOLS[i],
+                "used": m.constants.values[i].to_string(),
+                "printed": m.printed.values[i].to_string(),
+                "printed_decimal": decimal(&m.printed.values[i]),
+                "derived": m.derived.model.values[i].to_string(),
+                "derived_decimal": decimal(&m.derived.model.values[i]),
+            })
+        })
+        .collect();
+    let rows: Vec<Vec<String>> = (0..9)
+        .map(|i| (0..9).map(|j| ring.to_string(m.a.get(i, j))).collect())
+        .collect();
+    let b: Vec<String> = m.b.iter().map(|p| p.to_string()).collect();
+    let intermediates: Vec<Value> = m
+        .derived
+        .intermediates
+        .iter()
+        .map(|(n, v, d)| json!({"name": n, "value": v.to_string_radix(10, Some(15)), "description": d}))
+        .collect();
+    let b_constants: Vec<Value> = m
+        .derived
+        .b_constants
+        .iter()
+        .map(|(n, v)| json!({"name": n, "value": v.to_string(), "decimal": decimal(v)}))
+        .collect();
+    let value = json!({
+        "aircraft": m.aircraft,
+        "constant_set": set.to_string(),
+        "symbolic": symbolic,
+        "constants": constants,
+        "b_constants": b_constants,
+        "intermediates": intermediates,
+        "states": STATE_NAMES,
+        "matrix": rows,
+        "b": b,
+    });
+    let mut text = String::new();
+    let _ = writeln!(
+        text,
+        "aircraft: {}   constants: {set}{}",
+        m.aircraft,
+        if symbolic { " (symbolic)" } else { "" }
+    );
+    let _ = writeln!(
+        text,
+        "{:<6} {:<6} {:>12} {:>10} {:>18}",
+        "name", "symbol", "used", "printed", "derived"
+    );
+    for (i, name) in CONSTANT_NAMES.iter().enumerate() {
+        let _ = writeln!(
+            text,
+            "{:<6} {:<6} {:>12} {:>10} {:>18}",
+            name,
+            CONSTANT_SYMBOLS[i],
+            m.constants.values[i].to_string(),
+            decimal(&m.printed.values[i]),
+            decimal(&m.derived.model.values[i]),
+        );
+    }
+    let _ = writeln!(
+        text,
+        "\nA (rows u_x, u_y, u_z, phi, theta, psi, omega_phi, omega_theta, omega_psi):"
+    );
+    for (i, row) in rows.iter().enumerate() {
+        for (j, e) in row.iter().enumerate() {
+            if e != "0" {
+                let _ = writeln!(text, "  A[{},{}] = {e}", i + 1, j + 1);
+            }
+        }
+    }
+    let _ = writeln!(text, "\nb:");
+    for (i, e) in b.iter().enumerate() {
+        let _ = writeln!(text, "  b[{}] = {e}", i + 1);
+    }
+    Ok((text.trim_end().to_string(), value))
+}
+
+/// Arguments of `charpoly`.
+#[derive(Clone, Debug, Default)]
+pub struct CharpolyArgs<'a> {
+    /// An aircraft file (None: the embedded paper aircraft), when no matrix file is given.
+    pub aircraft: Option<&'a Path>,
+    /// The constant set for the aircraft.
+    pub constants: Option<ConstantSet>,
+    /// Keep the constants as symbols.
+    pub symbolic: bool,
+    /// A matrix file instead of the aircraft.
+    pub matrix: Option<&'a Path>,
+    /// The characteristic variable for a matrix file (default `x`).
+    pub var: Option<&'a str>,
+    /// Values to substitute, `name=value,...`.
+    pub at: Option<&'a str>,
+}
+
+/// `charpoly`: the aircraft's C = det(X·I − A)/X with its factors, or det(x·I − A) of a
+/// matrix file; JSON `{"poly", "factors", "blocks", "vars", "definition"}`.
+///
+/// # Errors
+/// Bad files (with positions), unknown variables in `--at`.
+pub fn charpoly_command(args: &CharpolyArgs<'_>) -> Result<(String, Value)> {
+    let at = args
+        .at
+        .map(parse_assignments)
+        .transpose()?
+        .unwrap_or_default();
+    let apply = |p: &MultiPoly<RationalField>| substitute_values(p, &at);
+    let (definition, poly, blocks): (
+        String,
+        MultiPoly<RationalField>,
+        Vec<(String, Vec<String>, MultiPoly<RationalField>)>,
+    ) = if let Some(path) = args.matrix {
+        if args.aircraft.is_some() || args.symbolic || args.constants.is_some() {
+            return Err(crate::Error::invalid(
+                "--matrix cannot be combined with --aircraft, --constants or --symbolic",
+            ));
+        }
+        let var = args.var.unwrap_or("x");
+        let text = super::read_input(path)?;
+        let m = parse_matrix(&text, Some(var)).map_err(|e| match e {
+            crate::Error::Parse {
+                line,
+                column,
+                message,
+            } => crate::Error::Parse {
+                line,
+                column,
+                message: format!("{}: {message}", path.display()),
+            },
+            other => other,
+        })?;
+        let (_, factors) = charpoly_by_blocks(&m)?;
+        let mut blocks = Vec::new();
+        let ring = m.ring().clone();
+        let mut product = ring.one();
+        for f in factors {
+            let p = MultiPoly::from_univariate(0, &f.charpoly)?;
+            product = product.mul(&p);
+            let rows = f.indices.iter().map(|i| format!("{}", i + 1)).collect();
+            blocks.push((format!("block {}", blocks.len() + 1), rows, p));
+        }
+        (format!("det({var}*I - A)"), product, blocks)
+    } else {
+        let a = load_aircraft(args.aircraft)?;
+        let m: ControlModel = build_model(
+            &a,
+            args.constants.unwrap_or(ConstantSet::Paper),
+            args.symbolic,
+        )?;
+        let c = model_charpoly(&m)?;
+        let blocks = c
+            .factors
+            .iter()
+            .map(|(idx, p)| {
+                (
+                    ModelCharpoly::factor_name(idx),
+                    idx.iter().map(|&i| STATE_NAMES[i].to_string()).collect(),
+                    p.clone(),
+                )
+            })
+            .collect();
+        (format!("C = det({CHAR_VAR}*I - A)/{CHAR_VAR}"), c.c, blocks)
+    };
+    let poly = apply(&poly)?;
+    let mut factor_strings = Vec::new();
+    let mut block_values = Vec::new();
+    for (name, states, p) in &blocks {
+        let p = apply(p)?;
+        factor_strings.push(p.to_string());
+        block_values.push(json!({"name": name, "states": states, "poly": p.to_string()}));
+    }
+    let used_vars: Vec<String> = poly
+        .vars()
+        .names()
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| poly.degree_in(*i).is_some_and(|d| d > 0))
+        .map(|(_, n)| n.clone())
+        .collect();
+    let value = json!({
+        "definition": definition,
+        "poly": poly.to_string(),
+        "factors": factor_strings,
+        "blocks": block_values,
+        "vars": used_vars,
+        "at": at.iter().map(|(n, v)| json!({"name": n, "value": v.to_string()})).collect::<Vec<_>>(),
+    });
+    let mut text = format!("{definition} = {poly}\n");
+    for ((name, states, _), f) in blocks.iter().zip(&factor_strings) {
+        let _ = writeln!(text, "{name} [{}]: {f}", states.join(", "));
+    }
+    Ok((text.trim_end().to_string(), value))
+}
