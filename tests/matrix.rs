@@ -204,3 +204,49 @@ fn matrix_file_errors_have_positions() {
     let m = parse_matrix("# a comment\n2 2\n\n a , 1\n0, b\n", None).unwrap();
     assert_eq!(block_structure(&m).blocks.len(), 2);
 }
+
+/// The shared benchmark instances (data/bench/t4): our characteristic polynomial, evaluated
+/// at the checksum point modulo 2^31 − 1, equals the independently computed `eval_mod` of
+/// data/bench/expected.json (det(x·I − A) mod p of the numerically evaluated matrix).
+#[test]
+fn benchmark_matrices_match_their_checksums() {
+    let expected: serde_json::Value =
+        serde_json::from_str(include_str!("../data/bench/expected.json")).unwrap();
+    let p = rug::Integer::from(2147483647u32);
+    for name in ["charpoly_sparse9", "charpoly_dense9", "charpoly_dense16"] {
+        let text = std::fs::read_to_string(format!(
+            "{}/data/bench/t4/{name}.mat",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap();
+        let m = parse_matrix(&text, Some("x")).unwrap();
+        let cp = MultiPoly::from_univariate(0, &charpoly_berkowitz(&m).unwrap()).unwrap();
+        let point: Vec<Rational> = cp
+            .vars()
+            .names()
+            .iter()
+            .map(|v| {
+                Rational::from(match v.as_str() {
+                    "x" => 1234567,
+                    "a" => 1111111,
+                    "b" => 2222223,
+                    "c" => 3333337,
+                    other => panic!("unexpected variable {other}"),
+                })
+            })
+            .collect();
+        let value = cp.eval(&point).unwrap();
+        let den_inv = rug::Integer::from(
+            value
+                .denom()
+                .invert_ref(&p)
+                .expect("p does not divide the denominator"),
+        );
+        let got = rug::Integer::from(value.numer() * den_inv).modulo(&p);
+        assert_eq!(
+            got,
+            expected["instances"][name]["eval_mod"].as_u64().unwrap(),
+            "{name}"
+        );
+    }
+}

@@ -63,7 +63,13 @@ impl Ring for RationalField {
         *a *= b;
     }
     fn mul_add_assign(&self, acc: &mut Rational, a: &Rational, b: &Rational) {
-        *acc += Rational::from(a * b);
+        if *a.denom() == 1 && *b.denom() == 1 && *acc.denom() == 1 {
+            // integers: one in-place multiply-add on the numerator (GMP addmul); the
+            // denominator stays 1, so the canonicalisation after the closure is trivial
+            acc.mutate_numer_denom(|n, _| *n += a.numer() * b.numer());
+        } else {
+            *acc += Rational::from(a * b);
+        }
     }
     fn pow(&self, a: &Rational, n: u64) -> Rational {
         match u32::try_from(n) {

@@ -108,6 +108,86 @@ impl Vars {
     }
 }
 
+/// Bit fields for packing the exponent vectors of a product into one `u64`.
+struct MonomialPacking {
+    shifts: Vec<u32>,
+    masks: Vec<u64>,
+}
+
+impl MonomialPacking {
+    /// A packing wide enough for every exponent of `a·b`, if 64 bits suffice.
+    fn for_product<R: Ring>(a: &MultiPoly<R>, b: &MultiPoly<R>) -> Option<Self> {
+        let n = a.vars.len();
+        let mut shifts = Vec::with_capacity(n);
+        let mut masks = Vec::with_capacity(n);
+        let mut used = 0u32;
+        for k in 0..n {
+            let bound = a.degree_in(k).unwrap_or(0) as u64 + b.degree_in(k).unwrap_or(0) as u64;
+            let bits = (64 - bound.leading_zeros()).max(1);
+            if used + bits > 64 {
+                return None;
+            }
+            shifts.push(used);
+            masks.push(if bits == 64 {
+                u64::MAX
+            } else {
+                (1u64 << bits) - 1
+            });
+            used += bits;
+        }
+        Some(MonomialPacking { shifts, masks })
+    }
+
+    /// The same packing if it is also wide enough for every exponent of `c`.
+    fn covering<R: Ring>(self, c: &MultiPoly<R>) -> Option<Self> {
+        for k in 0..self.shifts.len() {
+            if c.degree_in(k).unwrap_or(0) as u64 > self.masks[k] {
+                return None;
+            }
+        }
+        Some(self)
+    }
+
+    fn pack(&self, e: &[u32]) -> u64 {
+        e.iter()
+            .zip(&self.shifts)
+            .fold(0u64, |acc, (&x, &s)| acc | ((x as u64) << s))
+    }
+
+    fn unpack(&self, k: u64, out: &mut [u32]) {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = ((k >> self.shifts[i]) & self.masks[i]) as u32;
+        }
+    }
+}
+
+/// A fast hasher for packed monomials (a multiplicative hash of one `u64`).
+#[derive(Clone, Copy, Default)]
+struct PackedKeyHasher;
+
+impl std::hash::BuildHasher for PackedKeyHasher {
+    type Hasher = PackedKeyState;
+    fn build_hasher(&self) -> PackedKeyState {
+        PackedKeyState(0)
+    }
+}
+
+struct PackedKeyState(u64);
+
+impl std::hash::Hasher for PackedKeyState {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0.rotate_left(8) ^ b as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        }
+    }
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (x ^ (x >> 29)).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+}
+
 /// Graded lexicographic comparison of exponent vectors.
 pub fn cmp_grlex(a: &[u32], b: &[u32]) -> Ordering {
     let da: u64 = a.iter().map(|&e| e as u64).sum();
@@ -455,40 +535,189 @@ impl<R: Ring> MultiPoly<R> {
         p
     }
 
-    /// `self · other`, keeping only products whose monomial passes `keep` (used by truncated
-    /// series to skip terms beyond the truncation order).
-    pub(crate) fn mul_filtered(&self, other: &Self, keep: impl Fn(&[u32]) -> bool) -> Self {
+    /// `self · other`, keeping only the products of `weight` at most `max`, where `weight` is
+    /// an additive grading of monomials (`weight(e + f) = weight(e) + weight(f)`, such as the
+    /// total or a weighted degree); truncated series use it to skip terms beyond their order.
+    ///
+    /// # Algorithm
+    /// When the product's exponents fit, monomials are packed into one `u64` (bit fields sized
+    /// by the operands' degrees), so a monomial product is one integer addition; products are
+    /// accumulated in a hash table keyed by the packed monomial with fused multiply-adds, then
+    /// unpacked and sorted once. Otherwise the same with exponent vectors as keys.
+    pub(crate) fn mul_truncated(
+        &self,
+        other: &Self,
+        weight: impl Fn(&[u32]) -> u64,
+        max: u64,
+    ) -> Self {
         if self.vars != other.vars {
             let (a, b) = self.aligned(other);
-            return a.mul_filtered(&b, keep);
+            return a.mul_truncated(&b, weight, max);
         }
+        if self.is_zero() || other.is_zero() {
+            return Self::zero(self.ring.clone(), self.vars.clone());
+        }
+        let wa: Vec<u64> = self.terms().map(|(e, _)| weight(e)).collect();
+        let wb: Vec<u64> = other.terms().map(|(e, _)| weight(e)).collect();
+        match MonomialPacking::for_product(self, other) {
+            Some(pack) => self.mul_packed(other, &pack, &wa, &wb, max),
+            None => self.mul_unpacked(other, &wa, &wb, max),
+        }
+    }
+
+    fn mul_packed(
+        &self,
+        other: &Self,
+        pack: &MonomialPacking,
+        wa: &[u64],
+        wb: &[u64],
+        max: u64,
+    ) -> Self {
         let r = &self.ring;
-        let n = self.vars.len();
-        let mut acc: std::collections::HashMap<Vec<u32>, R::Element> =
-            std::collections::HashMap::with_capacity(self.len() + other.len());
-        let mut e = vec![0u32; n];
-        for (ea, ca) in self.terms() {
-            for (eb, cb) in other.terms() {
-                for k in 0..n {
-                    e[k] = ea[k] + eb[k];
-                }
-                if !keep(&e) {
+        let ka: Vec<u64> = self.terms().map(|(e, _)| pack.pack(e)).collect();
+        let kb: Vec<u64> = other.terms().map(|(e, _)| pack.pack(e)).collect();
+        let mut index: std::collections::HashMap<u64, usize, PackedKeyHasher> =
+            std::collections::HashMap::with_capacity_and_hasher(
+                self.len() + other.len(),
+                PackedKeyHasher,
+            );
+        let mut keys: Vec<u64> = Vec::new();
+        let mut acc: Vec<R::Element> = Vec::new();
+        for (i, ca) in self.coeffs.iter().enumerate() {
+            for (j, cb) in other.coeffs.iter().enumerate() {
+                if wa[i] + wb[j] > max {
                     continue;
                 }
-                match acc.get_mut(e.as_slice()) {
-                    Some(slot) => r.mul_add_assign(slot, ca, cb),
-                    None => {
-                        acc.insert(e.clone(), r.mul(ca, cb));
+                let k = ka[i] + kb[j];
+                match index.entry(k) {
+                    std::collections::hash_map::Entry::Occupied(o) => {
+                        r.mul_add_assign(&mut acc[*o.get()], ca, cb);
+                    }
+                    std::collections::hash_map::Entry::Vacant(v) => {
+                        v.insert(acc.len());
+                        keys.push(k);
+                        acc.push(r.mul(ca, cb));
                     }
                 }
             }
         }
-        Self::from_terms(r.clone(), self.vars.clone(), acc.into_iter().collect())
+        let n = self.vars.len();
+        let mut exps = vec![0u32; keys.len() * n];
+        for (t, &k) in keys.iter().enumerate() {
+            pack.unpack(k, &mut exps[t * n..(t + 1) * n]);
+        }
+        self.assemble_sorted(exps, acc)
+    }
+
+    fn mul_unpacked(&self, other: &Self, wa: &[u64], wb: &[u64], max: u64) -> Self {
+        let r = &self.ring;
+        let n = self.vars.len();
+        let mut index: std::collections::HashMap<Vec<u32>, usize> =
+            std::collections::HashMap::with_capacity(self.len() + other.len());
+        let mut exps: Vec<u32> = Vec::new();
+        let mut acc: Vec<R::Element> = Vec::new();
+        let mut e = vec![0u32; n];
+        for (i, (ea, ca)) in self.terms().enumerate() {
+            for (j, (eb, cb)) in other.terms().enumerate() {
+                if wa[i] + wb[j] > max {
+                    continue;
+                }
+                for k in 0..n {
+                    e[k] = ea[k] + eb[k];
+                }
+                match index.get(e.as_slice()) {
+                    Some(&slot) => r.mul_add_assign(&mut acc[slot], ca, cb),
+                    None => {
+                        index.insert(e.clone(), acc.len());
+                        exps.extend_from_slice(&e);
+                        acc.push(r.mul(ca, cb));
+                    }
+                }
+            }
+        }
+        self.assemble_sorted(exps, acc)
+    }
+
+    /// Builds a polynomial from distinct monomials in any order (flat exponents).
+    fn assemble_sorted(&self, exps: Vec<u32>, coeffs: Vec<R::Element>) -> Self {
+        let n = self.vars.len();
+        let mut order: Vec<usize> = (0..coeffs.len()).collect();
+        order.sort_unstable_by(|&x, &y| {
+            cmp_grlex(&exps[x * n..(x + 1) * n], &exps[y * n..(y + 1) * n])
+        });
+        let mut out_exps = Vec::with_capacity(exps.len());
+        let mut out_coeffs = Vec::with_capacity(coeffs.len());
+        let mut coeffs: Vec<Option<R::Element>> = coeffs.into_iter().map(Some).collect();
+        for t in order {
+            let c = coeffs[t].take().expect("each term once");
+            if !self.ring.is_zero(&c) {
+                out_exps.extend_from_slice(&exps[t * n..(t + 1) * n]);
+                out_coeffs.push(c);
+            }
+        }
+        MultiPoly {
+            ring: self.ring.clone(),
+            vars: self.vars.clone(),
+            exps: out_exps,
+            coeffs: out_coeffs,
+        }
     }
 
     /// `self · other`.
     pub fn mul(&self, other: &Self) -> Self {
-        self.mul_filtered(other, |_| true)
+        self.mul_truncated(other, |_| 0, 0)
+    }
+
+    /// `self += a · b`, accumulating the products directly into this polynomial's terms
+    /// (no intermediate product polynomial, no copy of the terms already present).
+    pub fn add_mul_assign(&mut self, a: &Self, b: &Self) {
+        if a.vars != self.vars || b.vars != self.vars || self.vars.is_empty() {
+            *self = self.add(&a.mul(b));
+            return;
+        }
+        if a.is_zero() || b.is_zero() {
+            return;
+        }
+        let n = self.vars.len();
+        let Some(pack) = MonomialPacking::for_product(a, b).and_then(|p| p.covering(self)) else {
+            *self = self.add(&a.mul(b));
+            return;
+        };
+        let r = self.ring.clone();
+        let mut index: std::collections::HashMap<u64, usize, PackedKeyHasher> =
+            std::collections::HashMap::with_capacity_and_hasher(
+                self.len() + a.len() * b.len(),
+                PackedKeyHasher,
+            );
+        for (t, e) in self.exps.chunks_exact(n).enumerate() {
+            index.insert(pack.pack(e), t);
+        }
+        let ka: Vec<u64> = a.terms().map(|(e, _)| pack.pack(e)).collect();
+        let kb: Vec<u64> = b.terms().map(|(e, _)| pack.pack(e)).collect();
+        let old_len = self.coeffs.len();
+        let mut new_keys: Vec<u64> = Vec::new();
+        for (i, ca) in a.coeffs.iter().enumerate() {
+            for (j, cb) in b.coeffs.iter().enumerate() {
+                let k = ka[i] + kb[j];
+                match index.entry(k) {
+                    std::collections::hash_map::Entry::Occupied(o) => {
+                        r.mul_add_assign(&mut self.coeffs[*o.get()], ca, cb);
+                    }
+                    std::collections::hash_map::Entry::Vacant(v) => {
+                        v.insert(self.coeffs.len());
+                        new_keys.push(k);
+                        self.coeffs.push(r.mul(ca, cb));
+                    }
+                }
+            }
+        }
+        let mut exps = std::mem::take(&mut self.exps);
+        exps.resize((old_len + new_keys.len()) * n, 0);
+        for (t, &k) in new_keys.iter().enumerate() {
+            pack.unpack(k, &mut exps[(old_len + t) * n..(old_len + t + 1) * n]);
+        }
+        let coeffs = std::mem::take(&mut self.coeffs);
+        *self = self.assemble_sorted(exps, coeffs);
     }
 
     /// `self^n` by binary powering.
@@ -887,6 +1116,9 @@ impl<R: Ring> Ring for MultiPolyRing<R> {
     }
     fn neg(&self, a: &MultiPoly<R>) -> MultiPoly<R> {
         a.neg()
+    }
+    fn mul_add_assign(&self, acc: &mut MultiPoly<R>, a: &MultiPoly<R>, b: &MultiPoly<R>) {
+        acc.add_mul_assign(a, b);
     }
     fn is_zero(&self, a: &MultiPoly<R>) -> bool {
         a.is_zero()

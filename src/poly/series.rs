@@ -147,7 +147,7 @@ impl<R: Ring> Series<R> {
         let order = self.order.min(other.order) as u64;
         let prod = self
             .poly
-            .mul_filtered(&other.poly, |e| self.degree_of(e) <= order);
+            .mul_truncated(&other.poly, |e| self.degree_of(e), order);
         self.like(prod, order as u32)
     }
 
