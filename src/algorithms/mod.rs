@@ -1,4 +1,5 @@
 //! Algorithms over the generic domains: greatest common divisors, root finding.
 
 pub mod gcd;
+pub mod perturbation;
 pub mod roots;
