@@ -2,7 +2,9 @@
 
 use clap::{Parser, Subcommand};
 use hensel_lab::cli::{self, ExpandArgs, FieldSpec};
-use hensel_lab::model::ConstantSet;
+use hensel_lab::model::{
+    ConstantSet, build_model, model_charpoly, parse_assignments, substitute_values,
+};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -50,6 +52,77 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Taylor series root of F(X, u) at a simple root of F(X, u0), with convergence
+    /// diagnostics (degree norms, radius estimates, nearest root collisions, a verdict).
+    Series {
+        #[command(flatten)]
+        source: PolySource,
+        /// The main variable.
+        #[arg(long, default_value = "X")]
+        var: String,
+        /// The expansion parameters, comma-separated (e.g. f_plus,e_plus).
+        #[arg(long, value_delimiter = ',', required = true)]
+        params: Vec<String>,
+        /// Values of the other variables, e.g. alpha_m0=1/1000.
+        #[arg(long, value_name = "NAME=VALUE,...")]
+        at: Option<String>,
+        /// The expansion point u0 (default: all parameters 0).
+        #[arg(long, value_name = "NAME=VALUE,...")]
+        point: Option<String>,
+        /// The root of F(X, u0) nearest this value is expanded (e.g. -0.003371 or "-0.16 + 3.5*I").
+        #[arg(long, allow_hyphen_values = true)]
+        root: String,
+        /// The total degree k of the expansion.
+        #[arg(long, default_value_t = 3)]
+        order: u32,
+        /// MPFR precision in bits (default 256).
+        #[arg(long, conflicts_with = "field")]
+        prec: Option<u32>,
+        /// The field: q (rational root), f64 or mpfr:BITS.
+        #[arg(long, value_parser = parse_field)]
+        field: Option<FieldSpec>,
+        /// Constant set for --aircraft (paper or derived).
+        #[arg(long, value_parser = parse_constant_set)]
+        constants: Option<ConstantSet>,
+        /// Directions for radius estimates and the collision search, e.g. "1,0;0,1"
+        /// (default: the parameter axes).
+        #[arg(long)]
+        directions: Option<String>,
+        /// Collisions reported per direction (0 skips the discriminant search).
+        #[arg(long, default_value_t = 3)]
+        collisions: usize,
+        /// Judge convergence at this parameter point, e.g. f_plus=0.01,e_plus=0.
+        #[arg(long, value_name = "NAME=VALUE,...")]
+        verdict_at: Option<String>,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Certified roots of a univariate polynomial: a disc for every root (or cluster) that
+    /// provably contains it, with the number of correct digits.
+    Roots {
+        /// The polynomial, e.g. "x^2 - 2" ("I" is the imaginary unit).
+        expr: Option<String>,
+        /// Read the polynomial from a file.
+        #[arg(long, value_name = "F")]
+        file: Option<PathBuf>,
+        /// The variable (needed when the input has several names).
+        #[arg(long)]
+        var: Option<String>,
+        /// Correct significant digits wanted for every root (default 30); the precision is
+        /// increased until they are certified.
+        #[arg(long, conflicts_with = "prec")]
+        digits: Option<u32>,
+        /// A fixed working precision in bits (no increase).
+        #[arg(long)]
+        prec: Option<u32>,
+        /// Round the coefficients to f64 and solve in double precision (discs still certified).
+        #[arg(long, conflicts_with_all = ["digits", "prec"])]
+        f64: bool,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Characteristic polynomial: of the aircraft, C = det(X*I - A)/X with its block factors,
     /// or of any polynomial matrix given in a file, det(x*I - A).
     Charpoly {
@@ -75,6 +148,20 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+}
+
+/// Where the polynomial of `series` comes from.
+#[derive(clap::Args)]
+#[group(required = true, multiple = false)]
+struct PolySource {
+    /// The polynomial F(X, u), e.g. "X^2 - 2*X + 1 - u".
+    expr: Option<String>,
+    /// Read F from a file.
+    #[arg(long, value_name = "F")]
+    file: Option<PathBuf>,
+    /// Use the aircraft's C = det(X*I - A)/X (the paper's aircraft when no FILE is given).
+    #[arg(long, value_name = "FILE", num_args = 0..=1, default_missing_value = "")]
+    aircraft: Option<String>,
 }
 
 fn parse_constant_set(s: &str) -> Result<ConstantSet, String> {
@@ -107,6 +194,85 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
             let (out, value) = cli::model_command(aircraft.as_deref(), constants, symbolic)?;
             Ok((out, value, json))
         }
+        Command::Series {
+            source,
+            var,
+            params,
+            at,
+            point,
+            root,
+            order,
+            prec,
+            field,
+            constants,
+            directions,
+            collisions,
+            verdict_at,
+            json,
+        } => {
+            let poly = load_poly(&source, constants)?;
+            let at = at
+                .as_deref()
+                .map(parse_assignments)
+                .transpose()?
+                .unwrap_or_default();
+            let poly = substitute_values(&poly, &at)?;
+            let point_values = point
+                .as_deref()
+                .map(parse_assignments)
+                .transpose()?
+                .unwrap_or_default();
+            let point = values_in_order(&params, &point_values, "--point")?;
+            let verdict_at = verdict_at
+                .as_deref()
+                .map(|t| {
+                    parse_assignments(t).and_then(|v| values_in_order(&params, &v, "--verdict-at"))
+                })
+                .transpose()?;
+            let directions = directions
+                .as_deref()
+                .map(|d| parse_directions(d, params.len()))
+                .transpose()?
+                .unwrap_or_default();
+            let field = match (field, prec) {
+                (Some(f), _) => f,
+                (None, Some(p)) => FieldSpec::Mpfr(p),
+                (None, None) => FieldSpec::Mpfr(256),
+            };
+            let args = cli::SeriesArgs {
+                poly,
+                var,
+                params,
+                point,
+                root: cli::parse_root_value(&root)?,
+                order,
+                field,
+                directions,
+                collisions,
+                verdict_at,
+            };
+            let (out, value) = cli::series_command(&args)?;
+            Ok((out, value, json))
+        }
+        Command::Roots {
+            expr,
+            file,
+            var,
+            digits,
+            prec,
+            f64,
+            json,
+        } => {
+            let text = cli::expression_source(expr.as_deref(), file.as_deref())?;
+            let (out, value) = cli::roots_command(&cli::RootsArgs {
+                text,
+                var,
+                digits,
+                prec,
+                f64,
+            })?;
+            Ok((out, value, json))
+        }
         Command::Charpoly {
             aircraft,
             constants,
@@ -127,6 +293,71 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
             Ok((out, value, json))
         }
     }
+}
+
+fn load_poly(
+    source: &PolySource,
+    constants: Option<ConstantSet>,
+) -> hensel_lab::Result<hensel_lab::poly::MultiPoly<hensel_lab::domain::RationalField>> {
+    if let Some(a) = &source.aircraft {
+        let path = (!a.is_empty()).then(|| PathBuf::from(a));
+        let aircraft = cli::load_aircraft(path.as_deref())?;
+        let model = build_model(&aircraft, constants.unwrap_or(ConstantSet::Paper), false)?;
+        return Ok(model_charpoly(&model)?.c);
+    }
+    let text = cli::expression_source(source.expr.as_deref(), source.file.as_deref())?;
+    hensel_lab::poly::parse_exact(&text)
+}
+
+/// The values of `names` from assignments (missing names are 0; unknown names are errors).
+fn values_in_order(
+    names: &[String],
+    values: &[(String, rug::Rational)],
+    flag: &str,
+) -> hensel_lab::Result<Vec<rug::Rational>> {
+    if let Some((n, _)) = values.iter().find(|(n, _)| !names.contains(n)) {
+        return Err(hensel_lab::Error::invalid(format!(
+            "{flag}: '{n}' is not one of the parameters ({})",
+            names.join(", ")
+        )));
+    }
+    Ok(names
+        .iter()
+        .map(|n| {
+            values
+                .iter()
+                .find(|(m, _)| m == n)
+                .map(|(_, v)| v.clone())
+                .unwrap_or_default()
+        })
+        .collect())
+}
+
+/// "1,0;0,1" → two directions.
+fn parse_directions(text: &str, n: usize) -> hensel_lab::Result<Vec<Vec<rug::Rational>>> {
+    text.split(';')
+        .map(|d| {
+            let v = d
+                .split(',')
+                .map(|c| {
+                    let p = hensel_lab::poly::parse_exact(c.trim())?;
+                    if !p.is_constant() {
+                        return Err(hensel_lab::Error::invalid(format!(
+                            "--directions: '{c}' is not a number"
+                        )));
+                    }
+                    Ok(p.constant_term())
+                })
+                .collect::<hensel_lab::Result<Vec<_>>>()?;
+            if v.len() != n {
+                return Err(hensel_lab::Error::invalid(format!(
+                    "--directions: '{d}' has {} coordinates, the parameters are {n}",
+                    v.len()
+                )));
+            }
+            Ok(v)
+        })
+        .collect()
 }
 
 fn main() -> ExitCode {

@@ -1,5 +1,9 @@
-//! Algorithms over the generic domains: greatest common divisors, root finding.
+//! Algorithms over the generic domains: greatest common divisors, certified univariate roots,
+//! Taylor series roots.
 
+pub mod collisions;
 pub mod gcd;
 pub mod perturbation;
+pub mod resultant;
 pub mod roots;
+pub mod series_roots;

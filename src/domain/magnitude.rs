@@ -171,6 +171,207 @@ impl Magnitude {
     }
 }
 
+/// Directed (rigorous) magnitude arithmetic.
+///
+/// The plain operators above round to nearest and may drop a negligible addend, so a
+/// computed magnitude can be slightly below or above the true value. The methods below return
+/// a value that is *guaranteed* to be an upper (`_up`) or lower (`_down`) bound of the exact
+/// result of the operation on the exact operands.
+///
+/// # Algorithm
+/// Every plain operation on the f64 mantissas is a single IEEE rounding to nearest (relative
+/// error ≤ 2^-53): the product or quotient of two mantissas in [0.5, 1), a square root, or the
+/// sum `big + small·2^-shift` (the scaling by a power of two is exact; when `shift > 80` the
+/// addend is dropped, a relative error below 2^-79). Normalising with `frexp` is exact. The
+/// result is then moved outward by [`Magnitude::widen_up`] / [`Magnitude::widen_down`]
+/// (whole ulps of the mantissa, exact integer steps on the bit pattern), by at least
+/// 2·2^-52 relative — more than the one rounding it covers. Zero and infinity are exact.
+impl Magnitude {
+    /// A value `≥ self · (1 + k·2^-52)` (zero and infinity unchanged).
+    ///
+    /// # Algorithm
+    /// Adds `2k` to the bit pattern of the mantissa `m ∈ [0.5, 1)`: each step adds at least
+    /// 2^-53 (the ulp in [0.5, 1); larger above 1), so the mantissa grows by at least
+    /// `k·2^-52 ≥ m·k·2^-52`.
+    ///
+    /// ```
+    /// use hensel_lab::domain::Magnitude;
+    /// let a = Magnitude::from_f64(1.0);
+    /// assert!(a.widen_up(1) > a && a.widen_down(1) < a);
+    /// ```
+    pub fn widen_up(self, k: u32) -> Magnitude {
+        if self.is_zero() || self.is_infinite() {
+            return self;
+        }
+        let m = f64::from_bits(self.mant.to_bits() + 2 * k as u64);
+        Magnitude::from_parts(m, self.exp)
+    }
+
+    /// A value `≤ self · (1 − k·2^-53)` (zero and infinity unchanged; `k` is capped at 2^30).
+    ///
+    /// # Algorithm
+    /// Subtracts `2k` from the bit pattern of the mantissa `m ∈ [0.5, 1)`: each step removes at
+    /// least 2^-54 (the ulp just below 0.5), so the mantissa shrinks by at least
+    /// `k·2^-53 ≥ m·k·2^-53`.
+    pub fn widen_down(self, k: u32) -> Magnitude {
+        if self.is_zero() || self.is_infinite() {
+            return self;
+        }
+        let m = f64::from_bits(self.mant.to_bits() - 2 * u64::from(k.min(1 << 30)));
+        Magnitude::from_parts(m, self.exp)
+    }
+
+    /// An upper bound of `self · rhs`.
+    pub fn mul_up(self, rhs: Magnitude) -> Magnitude {
+        (self * rhs).widen_up(2)
+    }
+
+    /// A lower bound of `self · rhs`.
+    pub fn mul_down(self, rhs: Magnitude) -> Magnitude {
+        (self * rhs).widen_down(2)
+    }
+
+    /// An upper bound of `self + rhs`.
+    pub fn add_up(self, rhs: Magnitude) -> Magnitude {
+        (self + rhs).widen_up(2)
+    }
+
+    /// A lower bound of `self + rhs`.
+    pub fn add_down(self, rhs: Magnitude) -> Magnitude {
+        (self + rhs).widen_down(2)
+    }
+
+    /// A lower bound of `max(self − rhs, 0)` (zero when `rhs ≥ self`; infinity minus a finite
+    /// value stays infinite).
+    ///
+    /// ```
+    /// use hensel_lab::domain::Magnitude;
+    /// let d = Magnitude::from_f64(3.0).sub_down(Magnitude::from_f64(1.0));
+    /// assert!(d <= Magnitude::from_f64(2.0) && d.to_f64() > 1.999999);
+    /// assert!(Magnitude::from_f64(1.0).sub_down(Magnitude::from_f64(1.0)).is_zero());
+    /// ```
+    pub fn sub_down(self, rhs: Magnitude) -> Magnitude {
+        if rhs >= self {
+            return Magnitude::ZERO;
+        }
+        if rhs.is_zero() || self.is_infinite() {
+            return self;
+        }
+        let shift = self.exp - rhs.exp;
+        if shift > 80 {
+            // the true difference is ≥ self·(1 − 2^-79)
+            return self.widen_down(2);
+        }
+        // exact scaling, then one rounding of a positive difference
+        let d = self.mant - rhs.mant * 2f64.powi(-(shift as i32));
+        if d <= 0.0 {
+            return Magnitude::ZERO;
+        }
+        Magnitude::from_parts(d, self.exp).widen_down(2)
+    }
+
+    /// An upper bound of `self / rhs` (infinity when `rhs` is zero and `self` is not).
+    pub fn div_up(self, rhs: Magnitude) -> Magnitude {
+        self.div(rhs).widen_up(2)
+    }
+
+    /// A lower bound of `self / rhs`.
+    pub fn div_down(self, rhs: Magnitude) -> Magnitude {
+        self.div(rhs).widen_down(2)
+    }
+
+    /// `√self`, rounded to about 53 bits.
+    pub fn sqrt(self) -> Magnitude {
+        if self.is_zero() || self.is_infinite() {
+            return self;
+        }
+        // m·2^e with e even after moving one factor 2 into the mantissa
+        let (m, e) = if self.exp % 2 == 0 {
+            (self.mant, self.exp)
+        } else {
+            (self.mant * 2.0, self.exp - 1)
+        };
+        Magnitude::from_parts(m.sqrt(), e / 2)
+    }
+
+    /// An upper bound of `√self`.
+    pub fn sqrt_up(self) -> Magnitude {
+        self.sqrt().widen_up(2)
+    }
+
+    /// A lower bound of `√self`.
+    pub fn sqrt_down(self) -> Magnitude {
+        self.sqrt().widen_down(2)
+    }
+
+    /// An upper bound of `|x|` for an MPFR value (infinity for NaN and infinities).
+    ///
+    /// # Algorithm
+    /// `to_f64_exp` rounds the mantissa to nearest once; widening covers it.
+    pub fn from_float_up(x: &rug::Float) -> Magnitude {
+        Magnitude::from_float(x).widen_up(2)
+    }
+
+    /// A lower bound of `|x|` for a finite MPFR value (zero for NaN: no information).
+    pub fn from_float_down(x: &rug::Float) -> Magnitude {
+        if x.is_nan() {
+            return Magnitude::ZERO;
+        }
+        Magnitude::from_float(x).widen_down(2)
+    }
+
+    /// An upper bound of `|q|`.
+    ///
+    /// # Algorithm
+    /// [`Magnitude::from_rational`] truncates numerator and denominator to their top 60 bits
+    /// (relative error < 2^-59 each), converts each to f64 with truncation (< 2^-52) and
+    /// divides (≤ 2^-53): a total relative error below 2^-50. Widening by 8 (≥ 2^-49) covers
+    /// it.
+    pub fn from_rational_up(q: &rug::Rational) -> Magnitude {
+        Magnitude::from_rational(q).widen_up(8)
+    }
+
+    /// A lower bound of `|q|` (see [`Magnitude::from_rational_up`]; widened by 16·2^-53).
+    pub fn from_rational_down(q: &rug::Rational) -> Magnitude {
+        Magnitude::from_rational(q).widen_down(16)
+    }
+
+    /// The exact value as a rational (`None` for infinity).
+    ///
+    /// ```
+    /// use hensel_lab::domain::Magnitude;
+    /// let q = Magnitude::from_f64(0.375).to_rational().unwrap();
+    /// assert_eq!(q, rug::Rational::from((3, 8)));
+    /// ```
+    pub fn to_rational(&self) -> Option<rug::Rational> {
+        if self.is_infinite() {
+            return None;
+        }
+        if self.is_zero() {
+            return Some(rug::Rational::new());
+        }
+        // mant = k·2^-53 with an integer k < 2^53
+        let k = rug::Integer::from((self.mant * 2f64.powi(53)) as u64);
+        let e = self.exp - 53;
+        let mut q = rug::Rational::from(k);
+        if e >= 0 {
+            q <<= u32::try_from(e).ok()?;
+        } else {
+            q >>= u32::try_from(-e).ok()?;
+        }
+        Some(q)
+    }
+
+    /// The exponent `e` with `self = m·2^e`, `0.5 ≤ m < 1` (`None` for zero and infinity).
+    pub fn exponent(&self) -> Option<i64> {
+        if self.is_zero() || self.is_infinite() {
+            None
+        } else {
+            Some(self.exp)
+        }
+    }
+}
+
 impl PartialOrd for Magnitude {
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
         Some(match (self.is_zero(), other.is_zero()) {

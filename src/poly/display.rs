@@ -54,7 +54,12 @@ fn write_factor<R: Ring>(f: &mut fmt::Formatter<'_>, ring: &R, c: &R::Element) -
 }
 
 /// `x^2*y` for exponents `[2, 1]` and names `[x, y]`; `""` for the unit monomial.
-pub(crate) fn monomial_string(names: &[String], exps: &[u32]) -> String {
+///
+/// ```
+/// use hensel_lab::poly::display_monomial;
+/// assert_eq!(display_monomial(&["x".into(), "y".into()], &[2, 1]), "x^2*y");
+/// ```
+pub fn monomial_string(names: &[String], exps: &[u32]) -> String {
     let mut out = String::new();
     for (name, &e) in names.iter().zip(exps) {
         if e == 0 {

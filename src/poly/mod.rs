@@ -13,6 +13,7 @@ mod parse;
 mod series;
 
 pub use dense::DensePoly;
+pub use display::monomial_string as display_monomial;
 pub use multi::{MultiPoly, MultiPolyRing, Vars, cmp_grlex};
 pub use parse::{ParseOptions, parse, parse_exact, parse_with};
 pub use series::Series;

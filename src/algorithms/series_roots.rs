@@ -1,0 +1,331 @@
+//! Taylor series roots: for `F(X, u1..ul)` and a simple root ζ of `F(X, u0)`, the power series
+//! `X(u) = ζ + Σ_d h_d(u − u0)` (h_d homogeneous of degree d) with `F(X(u), u) ≡ 0`, to a
+//! chosen total degree k.
+//!
+//! Two independent methods:
+//!
+//! * [`taylor_root_newton`] — Newton iteration on truncated power series,
+//!   `X ← X − F(X)/F_X(X)`, doubling the known order each step (`N → 2N + 1`);
+//! * [`taylor_root_lifting`] — term by term, `h_d = −[F(X_(<d))]_d / F_X(ζ, u0)`.
+//!
+//! Both run over any field (Q for a rational ζ, MPFR and complex MPFR at any precision, f64)
+//! and must agree to the working precision. The result is expressed in the shifted
+//! parameters `t = u − u0`, named like the parameters.
+//!
+//! [`degree_norms`], [`radius_estimate`] and [`radius_along`] are the convergence diagnostics
+//! computed from the coefficients.
+
+use crate::domain::{Field, Magnitude, ZeroTest};
+use crate::error::{Error, Result};
+use crate::poly::{DensePoly, MultiPoly, Series, Vars};
+
+/// The root series and what it was computed from.
+#[derive(Clone, Debug)]
+pub struct TaylorRoot<F: Field> {
+    /// `X(t) = ζ + Σ h_d(t)`, t = u − u0, truncated at total degree `order`.
+    pub series: Series<F>,
+    /// The root ζ of `F(X, u0)`, refined to the working precision.
+    pub root: F::Element,
+    /// `F_X(ζ, u0)`, non-zero for a simple root.
+    pub derivative: F::Element,
+}
+
+/// `F(X, u0 + t)` as a univariate polynomial in X whose coefficients are polynomials in
+/// `t` (variables = the parameters only).
+///
+/// # Errors
+/// When a variable of `f` is neither `x` nor a parameter and occurs with a positive
+/// exponent, or when the names are unknown or the point has the wrong length.
+pub fn shifted_univariate<F: Field>(
+    f: &MultiPoly<F>,
+    x: &str,
+    params: &[&str],
+    point: &[F::Element],
+) -> Result<DensePoly<crate::poly::MultiPolyRing<F>>> {
+    if params.len() != point.len() {
+        return Err(Error::invalid(format!(
+            "{} parameters but an expansion point with {} coordinates",
+            params.len(),
+            point.len()
+        )));
+    }
+    let xi = f.vars().require(x)?;
+    let mut g = f.clone();
+    for (p, v) in params.iter().zip(point) {
+        let i = g.vars().require(p)?;
+        if i == xi {
+            return Err(Error::invalid(format!(
+                "'{p}' is the main variable, not a parameter"
+            )));
+        }
+        if !f.ring().is_zero(v) {
+            g = g.substitute_linear(i, &f.ring().one(), v);
+        }
+    }
+    for (k, name) in f.vars().names().iter().enumerate() {
+        if k != xi && !params.contains(&name.as_str()) && g.degree_in(k).is_some_and(|d| d > 0) {
+            return Err(Error::invalid(format!(
+                "the variable '{name}' is neither the main variable nor a parameter; give its value (e.g. --at {name}=...)"
+            )));
+        }
+    }
+    let pvars = Vars::new(params.iter().copied())?;
+    let ring = crate::poly::MultiPolyRing::new(f.ring().clone(), pvars.clone());
+    let u = g.to_univariate(xi);
+    let coeffs = u
+        .coeffs()
+        .iter()
+        .map(|c| c.with_vars(&pvars))
+        .collect::<Result<Vec<_>>>()?;
+    Ok(DensePoly::new(ring, coeffs))
+}
+
+/// Horner evaluation of `Σ c_i X^i` at a series `X`, all at `order`.
+fn eval_at_series<F: Field>(
+    p: &DensePoly<crate::poly::MultiPolyRing<F>>,
+    x: &Series<F>,
+    order: u32,
+) -> Series<F> {
+    let vars = x.vars().clone();
+    let ring = x.ring().clone();
+    let mut acc = Series::new(MultiPoly::zero(ring, vars), order);
+    let xo = x.truncate(order);
+    for c in p.coeffs().iter().rev() {
+        acc = acc.mul(&xo).add(&Series::new(c.clone(), order));
+    }
+    acc
+}
+
+fn derivative_poly<F: Field>(
+    p: &DensePoly<crate::poly::MultiPolyRing<F>>,
+) -> DensePoly<crate::poly::MultiPolyRing<F>> {
+    p.derivative()
+}
+
+/// Refines ζ as a simple root of the univariate `g(X) = F(X, u0)` (Newton's method), and
+/// returns `(ζ, g'(ζ))`.
+///
+/// # Errors
+/// [`Error::InvalidInput`] when ζ is not (close to) a root or the root is not simple; over an
+/// exact field ζ must be an exact root.
+pub fn refine_simple_root<F: Field>(
+    g: &DensePoly<F>,
+    approx: &F::Element,
+) -> Result<(F::Element, F::Element)> {
+    let ring = g.ring().clone();
+    let dg = g.derivative();
+    let mut z = approx.clone();
+    let deg = g.degree().unwrap_or(0);
+    let tol = ZeroTest::rounding(&ring, 8.0 * (deg as f64 + 1.0));
+    if !ring.is_exact() {
+        for _ in 0..200 {
+            let d = dg.eval(&z);
+            if ring.is_zero(&d) {
+                break;
+            }
+            let step = ring.div(&g.eval(&z), &d);
+            z = ring.sub(&z, &step);
+            if tol.is_negligible(&ring, &step, ring.magnitude(&z).max(Magnitude::pow2(-60))) {
+                break;
+            }
+        }
+    }
+    // residual check relative to the size of the terms of g(ζ)
+    let scale = g
+        .coeffs()
+        .iter()
+        .enumerate()
+        .map(|(i, c)| ring.magnitude(c) * ring.magnitude(&z).powf(i as f64))
+        .fold(Magnitude::ZERO, |a, b| a + b);
+    let residual = g.eval(&z);
+    let root_test = ZeroTest::rounding(&ring, 64.0 * (deg as f64 + 1.0));
+    if !root_test.is_negligible(&ring, &residual, scale) {
+        return Err(Error::invalid(format!(
+            "{} is not a root of F(X, u0) (|F| = {} relative to {})",
+            ring.to_string(approx),
+            ring.magnitude(&residual),
+            scale
+        )));
+    }
+    let d = dg.eval(&z);
+    let dscale = dg
+        .coeffs()
+        .iter()
+        .enumerate()
+        .map(|(i, c)| ring.magnitude(c) * ring.magnitude(&z).powf(i as f64))
+        .fold(Magnitude::ZERO, |a, b| a + b);
+    let simple_test = ZeroTest::rounding(&ring, 1e6 * (deg as f64 + 1.0));
+    if ring.is_zero(&d) || simple_test.is_negligible(&ring, &d, dscale) {
+        return Err(Error::invalid(format!(
+            "the root {} of F(X, u0) is not simple (F_X vanishes there): its expansion is not a Taylor series",
+            ring.to_string(&z)
+        )));
+    }
+    Ok((z, d))
+}
+
+fn prepare<F: Field>(
+    f: &MultiPoly<F>,
+    x: &str,
+    params: &[&str],
+    point: &[F::Element],
+    root: &F::Element,
+) -> Result<(
+    DensePoly<crate::poly::MultiPolyRing<F>>,
+    F::Element,
+    F::Element,
+)> {
+    let g = shifted_univariate(f, x, params, point)?;
+    let ring = f.ring().clone();
+    let g0 = DensePoly::new(
+        ring.clone(),
+        g.coeffs().iter().map(|c| c.constant_term()).collect(),
+    );
+    let (z, d) = refine_simple_root(&g0, root)?;
+    Ok((g, z, d))
+}
+
+/// The Taylor series root by Newton iteration on truncated power series.
+///
+/// # Algorithm
+/// With `X_N` correct modulo total degree N + 1, one Newton step
+/// `X ← X − F(X)/F_X(X)` computed modulo degree `2N + 2` gives `X_(2N+1)` (quadratic
+/// convergence in the t-adic sense). The inverse of `F_X(X)` is a series Newton inversion.
+/// Cost: O(log k) evaluations of F and F_X at series of order ≤ k.
+///
+/// ```
+/// use hensel_lab::algorithms::series_roots::taylor_root_newton;
+/// use hensel_lab::domain::RationalField;
+/// use hensel_lab::poly::parse_exact;
+/// // X^2 − (1 + u): the root 1 expands as √(1 + u) = 1 + u/2 − u²/8 + …
+/// let f = parse_exact("X^2 - 1 - u").unwrap();
+/// let r = taylor_root_newton(&f, "X", &["u"], &[rug::Rational::new()], &rug::Rational::from(1), 3).unwrap();
+/// assert_eq!(r.series.to_poly().to_string(), "1/16*u^3 - 1/8*u^2 + 1/2*u + 1");
+/// ```
+///
+/// # Errors
+/// When ζ is not a simple root of `F(X, u0)`, or a variable is neither X nor a parameter.
+pub fn taylor_root_newton<F: Field>(
+    f: &MultiPoly<F>,
+    x: &str,
+    params: &[&str],
+    point: &[F::Element],
+    root: &F::Element,
+    order: u32,
+) -> Result<TaylorRoot<F>> {
+    let (g, z, d) = prepare(f, x, params, point, root)?;
+    let ring = f.ring().clone();
+    let vars = g.ring().vars().clone();
+    let dg = derivative_poly(&g);
+    let mut xs = Series::new(
+        MultiPoly::constant(ring.clone(), vars.clone(), z.clone()),
+        0,
+    );
+    let mut known = 0u32;
+    while known < order {
+        let next = (2 * known + 1).min(order);
+        let xe = Series::new(xs.to_poly(), next);
+        let fx = eval_at_series(&g, &xe, next);
+        let dfx = eval_at_series(&dg, &xe, next);
+        let step = fx.mul(&dfx.inv()?);
+        xs = xe.sub(&step);
+        known = next;
+    }
+    if order == 0 {
+        xs = Series::new(xs.to_poly(), 0);
+    }
+    Ok(TaylorRoot {
+        series: xs,
+        root: z,
+        derivative: d,
+    })
+}
+
+/// The Taylor series root term by term: `h_d = −[F(X_(<d), t)]_d / F_X(ζ, u0)`.
+///
+/// # Algorithm
+/// `X_(<d)` is correct to degree d − 1, so `F(X_(<d))` has no terms below degree d and its
+/// degree-d part is `F_X(ζ)·h_d + (known terms)`. Cost: k evaluations of F at series of
+/// increasing order — slower than Newton for large k, and independent of it.
+///
+/// # Errors
+/// As [`taylor_root_newton`].
+pub fn taylor_root_lifting<F: Field>(
+    f: &MultiPoly<F>,
+    x: &str,
+    params: &[&str],
+    point: &[F::Element],
+    root: &F::Element,
+    order: u32,
+) -> Result<TaylorRoot<F>> {
+    let (g, z, d) = prepare(f, x, params, point, root)?;
+    let ring = f.ring().clone();
+    let vars = g.ring().vars().clone();
+    let inv = ring.try_inv(&d)?;
+    let mut xs = MultiPoly::constant(ring.clone(), vars.clone(), z.clone());
+    for deg in 1..=order {
+        let r = eval_at_series(&g, &Series::new(xs.clone(), deg), deg);
+        let h = r.homogeneous_part(deg as u64);
+        xs = xs.sub(&h.scale(&inv));
+    }
+    Ok(TaylorRoot {
+        series: Series::new(xs, order),
+        root: z,
+        derivative: d,
+    })
+}
+
+/// Norms of the homogeneous parts `h_0, …, h_k`: `(max |coeff|, Σ |coeff|)` of each.
+pub fn degree_norms<F: Field>(s: &Series<F>) -> Vec<(Magnitude, Magnitude)> {
+    let ring = s.ring().clone();
+    (0..=s.order() as u64)
+        .map(|d| {
+            let h = s.homogeneous_part(d);
+            let max = h.norm_max();
+            let sum = h
+                .coeffs()
+                .iter()
+                .map(|c| ring.magnitude(c))
+                .fold(Magnitude::ZERO, |a, b| a + b);
+            (max, sum)
+        })
+        .collect()
+}
+
+/// An estimate of the radius of convergence from the growth of the norms `n_d`
+/// (d = 1..k): the least-squares slope of `log n_d` against d over the upper half of the
+/// degrees, `R = exp(−slope)`. With `n_d = ‖h_d‖₁` (sum of |coefficients|) the series converges
+/// absolutely on the polydisc `|t_i| < R` when the estimate is right. `None` when fewer than
+/// two non-zero norms are available.
+pub fn radius_estimate(norms: &[Magnitude]) -> Option<f64> {
+    let k = norms.len().saturating_sub(1);
+    let lo = (k / 2).max(1);
+    let pts: Vec<(f64, f64)> = (lo..=k)
+        .filter(|&d| !norms[d].is_zero())
+        .map(|d| (d as f64, norms[d].log2() * std::f64::consts::LN_2))
+        .collect();
+    if pts.len() < 2 {
+        return None;
+    }
+    let n = pts.len() as f64;
+    let mx = pts.iter().map(|p| p.0).sum::<f64>() / n;
+    let my = pts.iter().map(|p| p.1).sum::<f64>() / n;
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let slope = sxy / sxx;
+    Some((-slope).exp())
+}
+
+/// The radius estimate along a direction v: from the norms `|h_d(v)|` of the univariate
+/// series `s ↦ X(u0 + s·v)`. `direction` has one value per parameter (in the series'
+/// variable order).
+///
+/// # Errors
+/// When the direction has the wrong length.
+pub fn radius_along<F: Field>(s: &Series<F>, direction: &[F::Element]) -> Result<Option<f64>> {
+    let ring = s.ring().clone();
+    let norms = (0..=s.order() as u64)
+        .map(|d| Ok(ring.magnitude(&s.homogeneous_part(d).eval(direction)?)))
+        .collect::<Result<Vec<_>>>()?;
+    Ok(radius_estimate(&norms))
+}

@@ -1,0 +1,397 @@
+//! `hensel-lab series`: the Taylor series root of `F(X, u)` at a simple root, with its
+//! convergence diagnostics.
+
+use super::FieldSpec;
+use crate::algorithms::collisions::{CollisionKind, axis_directions, collisions};
+use crate::algorithms::roots::{RootOptions, roots_exact_complex_with};
+use crate::algorithms::series_roots::{
+    degree_norms, radius_along, radius_estimate, shifted_univariate, taylor_root_lifting,
+    taylor_root_newton,
+};
+use crate::domain::{
+    ComplexF64Field, ComplexField, ComplexMpfrField, ConvertExact, F64Field, Magnitude, MpfrField,
+    RationalField, Ring,
+};
+use crate::error::{Error, Result};
+use crate::poly::{DensePoly, MultiPoly, ParseOptions, display_monomial, parse_with};
+use rug::{Float, Rational};
+use serde_json::{Value, json};
+
+/// Arguments of `series` (the polynomial is already built and exact).
+#[derive(Clone, Debug)]
+pub struct SeriesArgs {
+    /// F, exact, with the non-parameter variables already given values.
+    pub poly: MultiPoly<RationalField>,
+    /// The main variable.
+    pub var: String,
+    /// The expansion parameters.
+    pub params: Vec<String>,
+    /// The expansion point (one value per parameter).
+    pub point: Vec<Rational>,
+    /// An approximation of the root (real and imaginary parts, exact).
+    pub root: (Rational, Rational),
+    /// The total degree k.
+    pub order: u32,
+    /// The field to compute in (`q`, `f64`, `mpfr:BITS`; complex roots switch to the complex
+    /// version automatically).
+    pub field: FieldSpec,
+    /// Directions for collision search (default: the parameter axes); empty with
+    /// `collisions == 0`.
+    pub directions: Vec<Vec<Rational>>,
+    /// How many collisions per direction to report (0: skip the search).
+    pub collisions: usize,
+    /// A parameter point at which to judge convergence.
+    pub verdict_at: Option<Vec<Rational>>,
+}
+
+/// Parses a root value such as `-0.003371` or `-0.1592 + 3.504*I` exactly.
+///
+/// # Errors
+/// When the text is not a constant.
+pub fn parse_root_value(text: &str) -> Result<(Rational, Rational)> {
+    let opts = ParseOptions {
+        vars: None,
+        imaginary_unit: Some("I".into()),
+    };
+    let p = parse_with(text, &ComplexMpfrField::new(4096), &opts)
+        .map_err(|e| Error::invalid(format!("--root: {e}")))?;
+    if !p.is_constant() {
+        return Err(Error::invalid(format!(
+            "--root must be a number, not '{text}'"
+        )));
+    }
+    ComplexMpfrField::new(4096).to_rational_parts(&p.constant_term())
+}
+
+/// Runs `series`.
+///
+/// # Errors
+/// When the root is not simple, a variable lacks a value, or the field is unsuitable (an
+/// irrational root over q).
+pub fn series_command(args: &SeriesArgs) -> Result<(String, Value)> {
+    let params: Vec<&str> = args.params.iter().map(String::as_str).collect();
+    let g = shifted_univariate(&args.poly, &args.var, &params, &args.point)?;
+    let g0 = DensePoly::new(
+        RationalField,
+        g.coeffs().iter().map(|c| c.constant_term()).collect(),
+    );
+    let bits = args.field.precision_bits().unwrap_or(256).max(64);
+    let digits = ((bits as f64) * 0.30103).floor().max(15.0) as u32;
+    let set = roots_exact_complex_with(
+        &g0,
+        &DensePoly::zero(RationalField),
+        &RootOptions::new(digits.min(300)),
+    )?;
+    let target = Float::with_val(bits, &args.root.0);
+    let target_im = Float::with_val(bits, &args.root.1);
+    let chosen = set
+        .roots
+        .iter()
+        .min_by(|a, b| {
+            let da = distance(&a.re, &a.im, &target, &target_im);
+            let db = distance(&b.re, &b.im, &target, &target_im);
+            da.partial_cmp(&db).unwrap_or(std::cmp::Ordering::Equal)
+        })
+        .ok_or_else(|| Error::invalid("F(X, u0) has no roots"))?;
+    if chosen.multiplicity > 1 {
+        return Err(Error::invalid(format!(
+            "the root of F(X, u0) nearest {} has multiplicity {}: no Taylor series root (use hensel-series)",
+            target.to_f64(),
+            chosen.multiplicity
+        )));
+    }
+    let is_real = chosen.is_real;
+    let mut out = match (args.field, is_real) {
+        (FieldSpec::Q, true) => {
+            let (re, im) = &args.root;
+            if *im.numer() != 0 || !RationalField.is_zero(&g0.eval(re)) {
+                return Err(Error::invalid(
+                    "--field q needs an exact rational root: the given --root is not a root of F(X, u0)",
+                ));
+            }
+            run(&RationalField, args, &params, re.clone())?
+        }
+        (FieldSpec::Q, false) => {
+            return Err(Error::invalid(
+                "--field q needs a rational root; this root is not real",
+            ));
+        }
+        (FieldSpec::F64, true) => run(&F64Field, args, &params, chosen.re.to_f64())?,
+        (FieldSpec::F64, false) => {
+            let c = ComplexF64Field;
+            run(
+                &c,
+                args,
+                &params,
+                c.from_parts(&chosen.re.to_f64(), &chosen.im.to_f64()),
+            )?
+        }
+        (FieldSpec::Mpfr(p), true) => {
+            let f = MpfrField::try_new(p)?;
+            run(&f, args, &params, Float::with_val(p, &chosen.re))?
+        }
+        (FieldSpec::Mpfr(p), false) | (FieldSpec::ComplexMpfr(p), _) => {
+            let c = ComplexMpfrField::try_new(p)?;
+            let r = c.real_field();
+            run(
+                &c,
+                args,
+                &params,
+                c.from_parts(
+                    &r.from_rational(&chosen.re.to_rational().unwrap_or_default()),
+                    &r.from_rational(&chosen.im.to_rational().unwrap_or_default()),
+                ),
+            )?
+        }
+        (FieldSpec::ComplexF64, _) => {
+            let c = ComplexF64Field;
+            run(
+                &c,
+                args,
+                &params,
+                c.from_parts(&chosen.re.to_f64(), &chosen.im.to_f64()),
+            )?
+        }
+        (FieldSpec::QNum, _) => return Err(Error::invalid("series runs over q, f64 or mpfr:BITS")),
+    };
+    // collisions (exact)
+    let mut coll = Vec::new();
+    if args.collisions > 0 {
+        let dirs = if args.directions.is_empty() {
+            axis_directions(params.len())
+        } else {
+            args.directions.clone()
+        };
+        for c in collisions(
+            &args.poly,
+            &args.var,
+            &params,
+            &args.point,
+            (&chosen.re, &chosen.im),
+            &dirs,
+            args.collisions,
+        )? {
+            coll.push(json!({
+                "direction": c.direction.iter().map(|q| q.to_string()).collect::<Vec<_>>(),
+                "s": {"re": c.s.re.to_string_radix(10, Some(12)), "im": c.s.im.to_string_radix(10, Some(12)), "radius": c.s.radius.to_string()},
+                "distance": format!("{:.6e}", c.distance),
+                "colliding_root": {"re": format!("{:.6e}", c.root.0.to_f64()), "im": format!("{:.6e}", c.root.1.to_f64())},
+                "involves_root": c.involves_root,
+                "kind": match c.kind { CollisionKind::BranchPoint => "branch_point", CollisionKind::Crossing => "crossing" },
+                "multiplicity_in_discriminant": c.multiplicity,
+            }));
+        }
+        let bound = coll
+            .iter()
+            .filter(|c| c["involves_root"] == true && c["kind"] == "branch_point")
+            .map(|c| {
+                c["distance"]
+                    .as_str()
+                    .unwrap_or("inf")
+                    .parse::<f64>()
+                    .unwrap_or(f64::INFINITY)
+            })
+            .fold(f64::INFINITY, f64::min);
+        out["radius_bound_from_branch_points"] = if bound.is_finite() {
+            json!(format!("{bound:.6e}"))
+        } else {
+            Value::Null
+        };
+    }
+    out["nearest_collisions"] = Value::Array(coll);
+    let text = render_text(&out);
+    Ok((text, out))
+}
+
+fn distance(re: &Float, im: &Float, tr: &Float, ti: &Float) -> f64 {
+    let dr = Float::with_val(64, re - tr).to_f64();
+    let di = Float::with_val(64, im - ti).to_f64();
+    dr.hypot(di)
+}
+
+fn run<F: ConvertExact>(
+    field: &F,
+    args: &SeriesArgs,
+    params: &[&str],
+    root: F::Element,
+) -> Result<Value> {
+    let f = args.poly.change_field(field)?;
+    let point: Vec<F::Element> = args.point.iter().map(|q| field.from_rational(q)).collect();
+    let t = std::time::Instant::now();
+    let newton = taylor_root_newton(&f, &args.var, params, &point, &root, args.order)?;
+    let elapsed = t.elapsed();
+    let lifting = taylor_root_lifting(&f, &args.var, params, &point, &root, args.order)?;
+    let diff = newton
+        .series
+        .to_poly()
+        .sub(&lifting.series.to_poly())
+        .norm_max();
+    let poly = newton.series.to_poly();
+    let names: Vec<String> = poly.vars().names().to_vec();
+    let terms: Vec<Value> = poly
+        .terms()
+        .rev()
+        .map(|(e, c)| json!({"monomial": display_monomial(&names, e), "degree": e.iter().sum::<u32>(), "coeff": field.to_string(c)}))
+        .collect();
+    let norms = degree_norms(&newton.series);
+    let l1: Vec<Magnitude> = norms.iter().map(|n| n.1).collect();
+    let radius = radius_estimate(&l1);
+    let dirs = if args.directions.is_empty() {
+        axis_directions(params.len())
+    } else {
+        args.directions.clone()
+    };
+    let mut along = Vec::new();
+    for d in &dirs {
+        let v: Vec<F::Element> = d.iter().map(|q| field.from_rational(q)).collect();
+        along.push(json!({
+            "direction": d.iter().map(|q| q.to_string()).collect::<Vec<_>>(),
+            "radius_estimate": radius_along(&newton.series, &v)?.map(|r| format!("{r:.6e}")),
+        }));
+    }
+    let mut value = json!({
+        "field": field.name(),
+        "precision_bits": args.field.precision_bits(),
+        "root": field.to_string(&newton.root),
+        "derivative_at_root": field.to_string(&newton.derivative),
+        "params": params,
+        "point": args.point.iter().map(|q| q.to_string()).collect::<Vec<_>>(),
+        "order": args.order,
+        "terms": terms,
+        "degree_norms": norms.iter().map(|n| n.0.to_string()).collect::<Vec<_>>(),
+        "degree_norms_l1": norms.iter().map(|n| n.1.to_string()).collect::<Vec<_>>(),
+        "radius_estimate": radius.map(|r| format!("{r:.6e}")),
+        "radius_along": along,
+        "method": "Newton iteration on truncated power series (order doubling)",
+        "cross_check": {"method": "term-by-term lifting", "max_difference": diff.to_string()},
+        "newton_time_seconds": elapsed.as_secs_f64(),
+    });
+    if let Some(at) = &args.verdict_at {
+        value["verdict"] = verdict(field, args, params, &newton.series, at)?;
+    }
+    Ok(value)
+}
+
+/// Convergence verdict at `u*`: partial sums against the true root there.
+fn verdict<F: ConvertExact>(
+    field: &F,
+    args: &SeriesArgs,
+    params: &[&str],
+    series: &crate::poly::Series<F>,
+    at: &[Rational],
+) -> Result<Value> {
+    if at.len() != params.len() {
+        return Err(Error::invalid(format!(
+            "--verdict-at needs a value for each of {}",
+            params.join(", ")
+        )));
+    }
+    let t: Vec<F::Element> = at
+        .iter()
+        .zip(&args.point)
+        .map(|(a, p)| field.from_rational(&Rational::from(a - p)))
+        .collect();
+    let mut partial = field.zero();
+    let mut sums = Vec::new();
+    let mut term_sizes = Vec::new();
+    for d in 0..=series.order() as u64 {
+        let h = series.homogeneous_part(d).eval(&t)?;
+        term_sizes.push(field.magnitude(&h));
+        field.add_assign(&mut partial, &h);
+        sums.push(partial.clone());
+    }
+    // the true root at u*: Newton on F(X, u*) from the last partial sum
+    let f = args.poly.change_field(field)?;
+    let at_point: Vec<F::Element> = at.iter().map(|q| field.from_rational(q)).collect();
+    let g = shifted_univariate(&f, &args.var, params, &at_point)?;
+    let g0 = DensePoly::new(
+        field.clone(),
+        g.coeffs().iter().map(|c| c.constant_term()).collect(),
+    );
+    let truth = crate::algorithms::series_roots::refine_simple_root(&g0, &partial).map(|(z, _)| z);
+    let k = term_sizes.len() - 1;
+    let lo = (k / 2).max(1);
+    let ratio = if k >= 2 && !term_sizes[lo].is_zero() && !term_sizes[k].is_zero() {
+        Some(
+            term_sizes[k]
+                .div(term_sizes[lo])
+                .powf(1.0 / (k - lo) as f64)
+                .to_f64(),
+        )
+    } else {
+        None
+    };
+    let (errors, verdict) = match &truth {
+        Ok(z) => {
+            let errors: Vec<Magnitude> = sums
+                .iter()
+                .map(|s| field.magnitude(&field.sub(s, z)))
+                .collect();
+            let improving = errors[k] < errors[lo];
+            let v = match ratio {
+                Some(q) if q < 0.9 && improving => "converges",
+                Some(q) if q > 1.1 => "diverges",
+                _ => "undecided",
+            };
+            (Some(errors), v)
+        }
+        Err(_) => (
+            None,
+            if ratio.is_some_and(|q| q > 1.1) {
+                "diverges"
+            } else {
+                "undecided"
+            },
+        ),
+    };
+    Ok(json!({
+        "at": at.iter().map(|q| q.to_string()).collect::<Vec<_>>(),
+        "verdict": verdict,
+        "term_ratio": ratio.map(|q| format!("{q:.4}")),
+        "term_sizes": term_sizes.iter().map(|m| m.to_string()).collect::<Vec<_>>(),
+        "true_root": truth.as_ref().ok().map(|z| field.to_string(z)),
+        "errors_of_partial_sums": errors.map(|e| e.iter().map(|m| m.to_string()).collect::<Vec<_>>()),
+        "rule": "converges: terms shrink (geometric ratio over the upper half of the degrees < 0.9) and the partial sums approach the true root; diverges: ratio > 1.1; otherwise undecided",
+    }))
+}
+
+fn render_text(v: &Value) -> String {
+    let mut s = format!(
+        "root {} ({}), order {}\n",
+        v["root"].as_str().unwrap_or(""),
+        v["field"].as_str().unwrap_or(""),
+        v["order"]
+    );
+    for t in v["terms"].as_array().into_iter().flatten() {
+        let m = t["monomial"].as_str().unwrap_or("");
+        s += &format!(
+            "  {:>24}  {}\n",
+            if m.is_empty() { "1" } else { m },
+            t["coeff"].as_str().unwrap_or("")
+        );
+    }
+    s += &format!("radius estimate (l1 norms): {}\n", v["radius_estimate"]);
+    for a in v["radius_along"].as_array().into_iter().flatten() {
+        s += &format!("  along {}: {}\n", a["direction"], a["radius_estimate"]);
+    }
+    for c in v["nearest_collisions"].as_array().into_iter().flatten() {
+        s += &format!(
+            "collision along {} at s = {} {} (|s| = {}), {}, involves this root: {}\n",
+            c["direction"],
+            c["s"]["re"].as_str().unwrap_or(""),
+            c["s"]["im"].as_str().unwrap_or(""),
+            c["distance"].as_str().unwrap_or(""),
+            c["kind"].as_str().unwrap_or(""),
+            c["involves_root"]
+        );
+    }
+    if let Some(vd) = v.get("verdict") {
+        s += &format!(
+            "verdict at {}: {} (term ratio {})\n",
+            vd["at"],
+            vd["verdict"].as_str().unwrap_or(""),
+            vd["term_ratio"]
+        );
+    }
+    s.trim_end().to_string()
+}
