@@ -98,6 +98,31 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Eigenvalue (and eigenvector) perturbation series of the aircraft matrix in the
+    /// parameters left free by --at, by the corrected recurrence (4.12).
+    Perturb {
+        /// An aircraft file (default: the paper's aircraft, embedded).
+        #[arg(long, value_name = "FILE")]
+        aircraft: Option<PathBuf>,
+        /// Which constants drive the matrix (paper or derived).
+        #[arg(long, default_value = "paper", value_parser = parse_constant_set)]
+        constants: ConstantSet,
+        /// Fixed parameter values, e.g. alpha_m0=1/1000; the other parameters are expanded in.
+        #[arg(long, value_name = "NAME=VALUE,...", default_value = "alpha_m0=1/1000")]
+        at: String,
+        /// The order k (total degree).
+        #[arg(long, default_value_t = 3)]
+        order: u32,
+        /// Working precision in bits.
+        #[arg(long, default_value_t = 256)]
+        prec: u32,
+        /// Also print the eigenvector series.
+        #[arg(long)]
+        vectors: bool,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Certified roots of a univariate polynomial: a disc for every root (or cluster) that
     /// provably contains it, with the number of correct digits.
     Roots {
@@ -252,6 +277,25 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
                 verdict_at,
             };
             let (out, value) = cli::series_command(&args)?;
+            Ok((out, value, json))
+        }
+        Command::Perturb {
+            aircraft,
+            constants,
+            at,
+            order,
+            prec,
+            vectors,
+            json,
+        } => {
+            let (out, value) = cli::perturb_command(&cli::PerturbArgs {
+                aircraft: aircraft.as_deref(),
+                constants,
+                at: &at,
+                order,
+                prec,
+                vectors,
+            })?;
             Ok((out, value, json))
         }
         Command::Roots {

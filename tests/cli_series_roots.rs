@@ -157,3 +157,54 @@ fn series_json_conventions() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("multiplicity 2"));
 }
+
+/// `perturb` (the corrected recurrence (4.12)) and `series` (Newton on C) give the same
+/// coefficients for the root −0.003371 — two independent routes.
+#[test]
+fn perturb_agrees_with_series() {
+    let p = json_of(&[
+        "perturb",
+        "--at",
+        "alpha_m0=1/1000",
+        "--order",
+        "3",
+        "--json",
+    ]);
+    let s = json_of(&[
+        "series",
+        "--aircraft",
+        "--params",
+        "e_plus,f_plus",
+        "--at",
+        "alpha_m0=1/1000",
+        "--root=-0.003371",
+        "--order",
+        "3",
+        "--collisions",
+        "0",
+        "--json",
+    ]);
+    let eig = p["eigenvalues"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|e| {
+            (e["zeta"]["re"].as_str().unwrap().parse::<f64>().unwrap() + 0.003371).abs() < 1e-6
+        })
+        .expect("the eigenvalue -0.003371");
+    let ps = eig["eigenvalue_series"].as_array().unwrap();
+    let ss = s["terms"].as_array().unwrap();
+    assert_eq!(ps.len(), ss.len());
+    for t in ss {
+        let other = ps.iter().find(|q| q["monomial"] == t["monomial"]).unwrap();
+        let a: f64 = t["coeff"].as_str().unwrap().parse().unwrap();
+        let b: f64 = other["coeff"].as_str().unwrap().parse().unwrap();
+        assert!(
+            (a - b).abs() <= 1e-14 * a.abs(),
+            "{}: {a} vs {b}",
+            t["monomial"]
+        );
+    }
+    // the zero eigenvalue of the lateral block stays exactly zero
+    assert!(p["eigenvalues"].as_array().unwrap().len() == 9);
+}

@@ -5,12 +5,14 @@
 mod expand;
 mod field_spec;
 mod model;
+mod perturb;
 mod roots;
 mod series;
 
 pub use expand::{ExpandArgs, expand};
 pub use field_spec::FieldSpec;
 pub use model::{CONSTANT_SYMBOLS, CharpolyArgs, charpoly_command, load_aircraft, model_command};
+pub use perturb::{PerturbArgs, perturb_command};
 pub use roots::{RootsArgs, roots_command};
 pub use series::{SeriesArgs, parse_root_value, series_command};
 

@@ -1,0 +1,187 @@
+//! `hensel-lab perturb`: eigenvalue (and eigenvector) perturbation series of the aircraft
+//! matrix, (4.6)–(4.12) with the corrected recurrence.
+
+use super::model::load_aircraft;
+use crate::algorithms::perturbation::{EigenSeries, eigen_perturbation, split_low_high};
+use crate::algorithms::roots::{RootOptions, roots_exact_with};
+use crate::domain::{
+    ComplexField, ComplexMpfrField, ConvertExact, Field, MpfrField, RationalField, Ring,
+};
+use crate::error::{Error, Result};
+use crate::matrix::Matrix;
+use crate::matrix::charpoly::charpoly_berkowitz;
+use crate::model::control::PARAMETERS;
+use crate::model::{ConstantSet, build_model, parse_assignments, substitute_values};
+use crate::poly::{MultiPoly, MultiPolyRing, display_monomial};
+use serde_json::{Value, json};
+use std::path::Path;
+
+/// Arguments of `perturb`.
+#[derive(Clone, Debug)]
+pub struct PerturbArgs<'a> {
+    /// Aircraft file (None: the paper's).
+    pub aircraft: Option<&'a Path>,
+    /// Constant set.
+    pub constants: ConstantSet,
+    /// Fixed parameter values (`alpha_m0=1/1000`); the others are the expansion parameters.
+    pub at: &'a str,
+    /// Order k.
+    pub order: u32,
+    /// Working precision (bits).
+    pub prec: u32,
+    /// Also report the eigenvector series.
+    pub vectors: bool,
+}
+
+fn terms_json<F: Ring>(p: &MultiPoly<F>) -> Vec<Value> {
+    let names = p.vars().names().to_vec();
+    p.terms()
+        .rev()
+        .map(|(e, c)| json!({"monomial": display_monomial(&names, e), "coeff": p.ring().to_string(c)}))
+        .collect()
+}
+
+fn series_json<F: Field>(s: &EigenSeries<F>, vectors: bool) -> Value {
+    let mut v = json!({
+        "eigenvalue_series": terms_json(&s.eigenvalue()),
+        "condition": s.condition.to_string(),
+        "normalisation_index": s.normalisation_index + 1,
+    });
+    if vectors {
+        v["eigenvector_series"] = Value::Array(
+            s.eigenvector()
+                .iter()
+                .map(|p| Value::Array(terms_json(p)))
+                .collect(),
+        );
+    }
+    v
+}
+
+fn run_in<F: ConvertExact>(
+    field: &F,
+    low: &Matrix<RationalField>,
+    high: &Matrix<MultiPolyRing<RationalField>>,
+    zeta: F::Element,
+    order: u32,
+    vectors: bool,
+) -> Result<Value> {
+    let a_low = low.change_field(field)?;
+    let ring = MultiPolyRing::new(field.clone(), high.ring().vars().clone());
+    let data = high
+        .entries()
+        .iter()
+        .map(|e| e.change_field(field))
+        .collect::<Result<Vec<_>>>()?;
+    let a_high = Matrix::new(ring, high.rows(), high.cols(), data)?;
+    let s = eigen_perturbation(&a_low, &a_high, &zeta, order)?;
+    Ok(series_json(&s, vectors))
+}
+
+/// Runs `perturb`: for every simple eigenvalue ζ of A_low = A(parameters = 0) the series
+/// λ(u) (and v(u)) to total degree k in the free parameters.
+///
+/// # Errors
+/// Bad `--at`, a parameter left without value that is not an expansion parameter.
+pub fn perturb_command(args: &PerturbArgs<'_>) -> Result<(String, Value)> {
+    let aircraft = load_aircraft(args.aircraft)?;
+    let model = build_model(&aircraft, args.constants, false)?;
+    let at = parse_assignments(args.at)?;
+    for (n, _) in &at {
+        if !PARAMETERS.contains(&n.as_str()) {
+            return Err(Error::invalid(format!(
+                "--at: '{n}' is not one of {}",
+                PARAMETERS.join(", ")
+            )));
+        }
+    }
+    let params: Vec<&str> = PARAMETERS
+        .iter()
+        .copied()
+        .filter(|p| !at.iter().any(|(n, _)| n == p))
+        .collect();
+    if params.is_empty() {
+        return Err(Error::invalid(
+            "every parameter has a value: nothing to expand in",
+        ));
+    }
+    let ring = model.a.ring().clone();
+    let entries = model
+        .a
+        .entries()
+        .iter()
+        .map(|e| substitute_values(e, &at))
+        .collect::<Result<Vec<_>>>()?;
+    let a = Matrix::new(ring, 9, 9, entries)?;
+    let (low, high) = split_low_high(&a, &params)?;
+    let cp = charpoly_berkowitz(&low)?;
+    let digits = ((args.prec as f64) * 0.30103) as u32;
+    let eig = roots_exact_with(&cp, &RootOptions::new(digits.clamp(15, 300)))?;
+    let mut out = Vec::new();
+    for r in &eig.roots {
+        let zeta_json = json!({"re": r.re.to_string_radix(10, Some(20)), "im": r.im.to_string_radix(10, Some(20)), "multiplicity": r.multiplicity});
+        if r.multiplicity > 1 {
+            out.push(json!({"zeta": zeta_json, "skipped": "not a simple eigenvalue: no Taylor series (use the Hensel construction)"}));
+            continue;
+        }
+        let result = if r.is_real {
+            let f = MpfrField::try_new(args.prec)?;
+            run_in(
+                &f,
+                &low,
+                &high,
+                f.from_rational(&r.re.to_rational().unwrap_or_default()),
+                args.order,
+                args.vectors,
+            )
+        } else {
+            let c = ComplexMpfrField::try_new(args.prec)?;
+            let rf = c.real_field();
+            let z = c.from_parts(
+                &rf.from_rational(&r.re.to_rational().unwrap_or_default()),
+                &rf.from_rational(&r.im.to_rational().unwrap_or_default()),
+            );
+            run_in(&c, &low, &high, z, args.order, args.vectors)
+        };
+        let mut v = match result {
+            Ok(v) => v,
+            Err(e) => json!({"error": e.to_string()}),
+        };
+        v["zeta"] = zeta_json;
+        out.push(v);
+    }
+    let value = json!({
+        "at": at.iter().map(|(n, v)| json!({"name": n, "value": v.to_string()})).collect::<Vec<_>>(),
+        "params": params,
+        "order": args.order,
+        "precision_bits": args.prec,
+        "method": "corrected recurrence (4.12) with the lambda^(k) v^(0) term; A_low = A(params = 0)",
+        "eigenvalues": out,
+    });
+    let mut text = format!(
+        "eigenvalue series in ({}) to order {} ({} bits)\n",
+        params.join(", "),
+        args.order,
+        args.prec
+    );
+    for e in value["eigenvalues"].as_array().into_iter().flatten() {
+        text += &format!(
+            "zeta = {} {}\n",
+            e["zeta"]["re"].as_str().unwrap_or(""),
+            e["zeta"]["im"].as_str().unwrap_or("")
+        );
+        if let Some(s) = e["skipped"].as_str().or(e["error"].as_str()) {
+            text += &format!("  {s}\n");
+            continue;
+        }
+        for t in e["eigenvalue_series"].as_array().into_iter().flatten() {
+            let m = t["monomial"].as_str().unwrap_or("");
+            text += &format!(
+                "  {:>20}  {}\n",
+                if m.is_empty() { "1" } else { m },
+                t["coeff"].as_str().unwrap_or("")
+            );
+        }
+    }
+    Ok((text.trim_end().to_string(), value))
+}
