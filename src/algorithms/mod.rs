@@ -3,6 +3,7 @@
 
 pub mod collisions;
 pub mod gcd;
+pub mod hensel;
 pub mod perturbation;
 pub mod resultant;
 pub mod roots;

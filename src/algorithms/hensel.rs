@@ -1,0 +1,357 @@
+//! The generalized multivariate Hensel construction.
+//!
+//! Given `F(X, u1..ul)` and pairwise coprime `G1⁽⁰⁾, …, Gr⁽⁰⁾ ∈ K[X]` with
+//! `F(X, 0) = G1⁽⁰⁾ ··· Gr⁽⁰⁾`, compute `Gi⁽ᵏ⁾ = Gi⁽⁰⁾ + (terms of total degree 1..k in u)` with
+//! `F ≡ G1⁽ᵏ⁾ ··· Gr⁽ᵏ⁾ (mod (u)^(k+1))` — Wang's / Sasaki–Kako's construction with
+//! Lagrange (Moses–Yun) interpolation polynomials. It runs over any field: Q, MPFR at any
+//! precision, f64, complex.
+//!
+//! # Algorithm
+//!
+//! Interpolation polynomials `Wi` with `Σ Wi·∏_{j≠i} Gj⁽⁰⁾ = 1`, `deg Wi < deg Gi⁽⁰⁾`, are
+//! computed once (`Wi = (∏_{j≠i} Gj⁽⁰⁾)⁻¹ mod Gi⁽⁰⁾` by the extended Euclidean algorithm). At
+//! step k, `ΔF_k` is the part of total degree k in u of `F − ∏ Gj⁽ᵏ⁻¹⁾` (a polynomial in X for
+//! each u-monomial), and `Gi⁽ᵏ⁾ = Gi⁽ᵏ⁻¹⁾ + rem(Wi·ΔF_k, Gi⁽⁰⁾)` coefficient by coefficient in u.
+//! The leading coefficients stay those of `Gi⁽⁰⁾`, so F's leading coefficient in X must be a
+//! constant (the paper's C is monic). Cost per step: one product of the r factors truncated at
+//! degree k plus r remainders per u-monomial.
+//!
+//! With a cluster "split at centre c with multiplicity m", X is shifted to X + c and the
+//! initial factors are `X^m` and the quotient of `F(X + c, 0)` by `X^m`; the remainder of that
+//! division (the approximate factorisation's defect) is reported, not lifted: this is the
+//! paper's construction of the cluster factor (4.15)–(4.16).
+
+use crate::domain::{Field, Magnitude, ZeroTest};
+use crate::error::{Error, Result};
+use crate::poly::{DensePoly, MultiPoly, Vars};
+use std::collections::BTreeMap;
+
+/// `(g, s, t)` with `s·a + t·b = g`, g monic, by the extended Euclidean algorithm; remainders
+/// that `test` finds negligible (relative to the larger input's max-norm) end the sequence.
+///
+/// # Errors
+/// When both inputs are zero.
+pub fn extended_euclid<F: Field>(
+    a: &DensePoly<F>,
+    b: &DensePoly<F>,
+    test: &ZeroTest,
+) -> Result<(DensePoly<F>, DensePoly<F>, DensePoly<F>)> {
+    let ring = a.ring().clone();
+    if a.is_zero() && b.is_zero() {
+        return Err(Error::invalid("gcd of two zero polynomials"));
+    }
+    let norm = a.norm_max().max(b.norm_max());
+    let one = DensePoly::constant(ring.clone(), ring.one());
+    let zero = DensePoly::zero(ring.clone());
+    let (mut r0, mut r1) = (a.clone(), b.clone());
+    let (mut s0, mut s1) = (one.clone(), zero.clone());
+    let (mut t0, mut t1) = (zero, one);
+    loop {
+        let negligible = r1
+            .coeffs()
+            .iter()
+            .all(|c| test.is_negligible(&ring, c, norm));
+        if negligible {
+            break;
+        }
+        let (q, r) = r0.div_rem(&r1)?;
+        let s2 = s0.sub(&q.mul(&s1));
+        let t2 = t0.sub(&q.mul(&t1));
+        r0 = std::mem::replace(&mut r1, r);
+        s0 = std::mem::replace(&mut s1, s2);
+        t0 = std::mem::replace(&mut t1, t2);
+    }
+    let lc = ring.try_inv(&r0.leading())?;
+    Ok((r0.scale(&lc), s0.scale(&lc), t0.scale(&lc)))
+}
+
+/// The Lagrange (Moses–Yun) interpolation polynomials of pairwise coprime factors:
+/// `Σ Wi·∏_{j≠i} Gj = 1`, `deg Wi < deg Gi`.
+///
+/// ```
+/// use hensel_lab::algorithms::hensel::interpolation_polynomials;
+/// use hensel_lab::domain::{RationalField, Ring, ZeroTest};
+/// use hensel_lab::poly::DensePoly;
+/// let q = RationalField;
+/// let g1 = DensePoly::new(q, vec![q.from_i64(-1), q.one()]); // x − 1
+/// let g2 = DensePoly::new(q, vec![q.from_i64(1), q.one()]);  // x + 1
+/// let w = interpolation_polynomials(&[g1.clone(), g2.clone()], &ZeroTest::EXACT).unwrap();
+/// let one = w[0].mul(&g2).add(&w[1].mul(&g1));
+/// assert_eq!(one.to_string(), "1");
+/// ```
+///
+/// # Errors
+/// [`Error::InvalidInput`] when two factors have a common root (under `test`) or a factor is
+/// constant.
+pub fn interpolation_polynomials<F: Field>(
+    factors: &[DensePoly<F>],
+    test: &ZeroTest,
+) -> Result<Vec<DensePoly<F>>> {
+    let ring = factors
+        .first()
+        .ok_or_else(|| Error::invalid("no factors"))?
+        .ring()
+        .clone();
+    let mut out = Vec::with_capacity(factors.len());
+    for (i, gi) in factors.iter().enumerate() {
+        if gi.degree().unwrap_or(0) == 0 {
+            return Err(Error::invalid(format!("factor {} is a constant", i + 1)));
+        }
+        let mut h = DensePoly::constant(ring.clone(), ring.one());
+        for (j, gj) in factors.iter().enumerate() {
+            if j != i {
+                h = h.mul(gj).div_rem(gi)?.1;
+            }
+        }
+        let (g, s, _) = extended_euclid(&h, gi, test)?;
+        if g.degree().unwrap_or(0) > 0 {
+            return Err(Error::invalid(format!(
+                "the initial factors are not coprime: factor {} shares a root with the others",
+                i + 1
+            )));
+        }
+        out.push(s.div_rem(gi)?.1);
+    }
+    Ok(out)
+}
+
+/// The result of a Hensel construction.
+#[derive(Clone, Debug)]
+pub struct HenselLift<F: Field> {
+    /// The lifted factors, polynomials in `[X, params…]`.
+    pub factors: Vec<MultiPoly<F>>,
+    /// The order k reached (total degree in the parameters).
+    pub order: u32,
+    /// The max-norm of `F(X, 0) − ∏ Gi⁽⁰⁾` (zero for an exact factorisation; the dropped
+    /// remainder for a cluster split).
+    pub initial_defect: Magnitude,
+    /// Max-norm of each step's correction `ΔF_k` (k = 1..order): the coefficient growth.
+    pub step_norms: Vec<Magnitude>,
+    /// The variables `[X, params…]`.
+    pub vars: Vars,
+}
+
+impl<F: Field> HenselLift<F> {
+    /// `F − ∏ Gi` truncated at total degree `order` in the parameters (zero up to rounding).
+    pub fn residual(&self, f: &MultiPoly<F>) -> Result<MultiPoly<F>> {
+        let f = f.with_vars(&self.vars)?;
+        let order = self.order as u64;
+        let prod = product_truncated(&self.factors, order, &self.vars);
+        Ok(f.sub(&prod).filter_terms(|e| u_degree(e) <= order))
+    }
+}
+
+fn u_degree(e: &[u32]) -> u64 {
+    e[1..].iter().map(|&x| x as u64).sum()
+}
+
+fn product_truncated<F: Field>(factors: &[MultiPoly<F>], order: u64, vars: &Vars) -> MultiPoly<F> {
+    let ring = factors[0].ring().clone();
+    let mut p = MultiPoly::constant(ring.clone(), vars.clone(), ring.one());
+    for g in factors {
+        p = p.mul_truncated(g, u_degree, order);
+    }
+    p
+}
+
+fn univariate_to_multi<F: Field>(p: &DensePoly<F>, vars: &Vars) -> MultiPoly<F> {
+    let n = vars.len();
+    let terms = p
+        .coeffs()
+        .iter()
+        .enumerate()
+        .map(|(d, c)| {
+            let mut e = vec![0u32; n];
+            e[0] = d as u32;
+            (e, c.clone())
+        })
+        .collect();
+    MultiPoly::from_terms(p.ring().clone(), vars.clone(), terms)
+}
+
+/// Lifts `F(X, 0) = G1⁽⁰⁾···Gr⁽⁰⁾` to `F ≡ G1⁽ᵏ⁾···Gr⁽ᵏ⁾ mod (u)^(k+1)`.
+///
+/// `f` may contain only `x` and the `params`; `factors` are univariate in X. `test` decides
+/// coprimality and the consistency check `F(X, 0) = ∏ Gi⁽⁰⁾` (relative to ‖F(X, 0)‖∞).
+///
+/// ```
+/// use hensel_lab::algorithms::hensel::hensel_lift;
+/// use hensel_lab::domain::{RationalField, Ring, ZeroTest};
+/// use hensel_lab::poly::{DensePoly, parse_exact};
+/// let q = RationalField;
+/// // F = (X − 1 − u)(X + 1 + u^2): F(X, 0) = (X − 1)(X + 1)
+/// let f = parse_exact("(X - 1 - u)*(X + 1 + u^2)").unwrap();
+/// let g1 = DensePoly::new(q, vec![q.from_i64(-1), q.one()]);
+/// let g2 = DensePoly::new(q, vec![q.one(), q.one()]);
+/// let lift = hensel_lift(&f, "X", &["u"], &[g1, g2], 3, &ZeroTest::EXACT).unwrap();
+/// assert_eq!(lift.factors[0].to_string(), "X - u - 1");
+/// assert_eq!(lift.factors[1].to_string(), "u^2 + X + 1");
+/// ```
+///
+/// # Errors
+/// When a variable is neither X nor a parameter, F's leading coefficient in X is not a
+/// constant, the factors do not multiply to F(X, 0), or they are not coprime.
+pub fn hensel_lift<F: Field>(
+    f: &MultiPoly<F>,
+    x: &str,
+    params: &[&str],
+    factors: &[DensePoly<F>],
+    order: u32,
+    test: &ZeroTest,
+) -> Result<HenselLift<F>> {
+    let ring = f.ring().clone();
+    let vars = Vars::new(std::iter::once(x).chain(params.iter().copied()))?;
+    let f = f.with_vars(&vars).map_err(|_| {
+        Error::invalid(format!(
+            "F contains variables other than {x} and the parameters {}; give their values first",
+            params.join(", ")
+        ))
+    })?;
+    let u = f.to_univariate(0);
+    let lead = u.leading();
+    if !lead.is_constant() {
+        return Err(Error::invalid(format!(
+            "the leading coefficient of F in {x} depends on the parameters; the construction needs a constant one"
+        )));
+    }
+    let f0 = DensePoly::new(
+        ring.clone(),
+        u.coeffs().iter().map(|c| c.constant_term()).collect(),
+    );
+    let mut prod0 = DensePoly::constant(ring.clone(), ring.one());
+    for g in factors {
+        prod0 = prod0.mul(g);
+    }
+    let defect = f0.sub(&prod0);
+    let norm0 = f0.norm_max();
+    if prod0.degree() != f0.degree() {
+        return Err(Error::invalid(format!(
+            "the initial factors have total degree {:?}, F(X, 0) has degree {:?}",
+            prod0.degree(),
+            f0.degree()
+        )));
+    }
+    if !defect
+        .coeffs()
+        .iter()
+        .all(|c| test.is_negligible(&ring, c, norm0))
+    {
+        return Err(Error::invalid(format!(
+            "the initial factors do not multiply to F(X, 0) (defect of max-norm {} relative to {})",
+            defect.norm_max(),
+            norm0
+        )));
+    }
+    hensel_lift_unchecked(&f, &vars, factors, order, test, defect.norm_max())
+}
+
+fn hensel_lift_unchecked<F: Field>(
+    f: &MultiPoly<F>,
+    vars: &Vars,
+    factors: &[DensePoly<F>],
+    order: u32,
+    test: &ZeroTest,
+    initial_defect: Magnitude,
+) -> Result<HenselLift<F>> {
+    let w = interpolation_polynomials(factors, test)?;
+    let mut g: Vec<MultiPoly<F>> = factors
+        .iter()
+        .map(|p| univariate_to_multi(p, vars))
+        .collect();
+    let mut step_norms = Vec::with_capacity(order as usize);
+    let ring = f.ring().clone();
+    for k in 1..=order as u64 {
+        let prod = product_truncated(&g, k, vars);
+        let delta = f
+            .filter_terms(|e| u_degree(e) == k)
+            .sub(&prod.filter_terms(|e| u_degree(e) == k));
+        step_norms.push(delta.norm_max());
+        // group by u-monomial
+        let mut groups: BTreeMap<Vec<u32>, Vec<(usize, F::Element)>> = BTreeMap::new();
+        for (e, c) in delta.terms() {
+            groups
+                .entry(e[1..].to_vec())
+                .or_default()
+                .push((e[0] as usize, c.clone()));
+        }
+        for (i, gi0) in factors.iter().enumerate() {
+            let mut terms = Vec::new();
+            for (m, xs) in &groups {
+                let deg = xs.iter().map(|t| t.0).max().unwrap_or(0);
+                let mut dense = vec![ring.zero(); deg + 1];
+                for (d, c) in xs {
+                    dense[*d] = c.clone();
+                }
+                let c = DensePoly::new(ring.clone(), dense);
+                let corr = w[i].mul(&c).div_rem(gi0)?.1;
+                for (d, a) in corr.coeffs().iter().enumerate() {
+                    let mut e = Vec::with_capacity(vars.len());
+                    e.push(d as u32);
+                    e.extend_from_slice(m);
+                    terms.push((e, a.clone()));
+                }
+            }
+            g[i] = g[i].add(&MultiPoly::from_terms(ring.clone(), vars.clone(), terms));
+        }
+    }
+    Ok(HenselLift {
+        factors: g,
+        order,
+        initial_defect,
+        step_norms,
+        vars: vars.clone(),
+    })
+}
+
+/// The cluster split: shift X → X + c, take `G1⁽⁰⁾ = X^m` and `G2⁽⁰⁾ = Q` from
+/// `F(X + c, 0) = X^m·Q(X) + R(X)` (deg R < m), and lift. The factors are returned in the
+/// shifted variable (X stands for X − c); `initial_defect = ‖R‖∞` is the paper's tolerance of
+/// the approximate decomposition. With `joint_truncation`, every term of the cluster factor
+/// of total degree > k in (X, u) together is dropped at the end — the paper's
+/// "modulo (X, τ)^(k+1)" (the leading term X^m is always kept).
+///
+/// # Errors
+/// As [`hensel_lift`]; also when `m` is zero or exceeds the degree.
+#[allow(clippy::too_many_arguments)]
+pub fn split_cluster<F: Field>(
+    f: &MultiPoly<F>,
+    x: &str,
+    params: &[&str],
+    centre: &F::Element,
+    multiplicity: usize,
+    order: u32,
+    joint_truncation: bool,
+    test: &ZeroTest,
+) -> Result<HenselLift<F>> {
+    let ring = f.ring().clone();
+    let vars = Vars::new(std::iter::once(x).chain(params.iter().copied()))?;
+    let f = f.with_vars(&vars).map_err(|_| {
+        Error::invalid(format!(
+            "F contains variables other than {x} and the parameters {}; give their values first",
+            params.join(", ")
+        ))
+    })?;
+    let shifted = f.substitute_linear(0, &ring.one(), centre);
+    let u = shifted.to_univariate(0);
+    let f0 = DensePoly::new(
+        ring.clone(),
+        u.coeffs().iter().map(|c| c.constant_term()).collect(),
+    );
+    let n = f0.degree().unwrap_or(0);
+    if multiplicity == 0 || multiplicity >= n {
+        return Err(Error::invalid(format!(
+            "the cluster multiplicity must be between 1 and {}",
+            n.saturating_sub(1)
+        )));
+    }
+    let xm = DensePoly::monomial(ring.clone(), ring.one(), multiplicity);
+    let (q, r) = f0.div_rem(&xm)?;
+    let mut lift = hensel_lift_unchecked(&shifted, &vars, &[xm, q], order, test, r.norm_max())?;
+    if joint_truncation {
+        // the cluster factor modulo (X, u)^(k+1), keeping its leading term X^m
+        let keep = (order as u64).max(multiplicity as u64);
+        lift.factors[0] =
+            lift.factors[0].filter_terms(|e| e.iter().map(|&d| d as u64).sum::<u64>() <= keep);
+    }
+    Ok(lift)
+}
