@@ -98,6 +98,62 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Multivariate Hensel construction: lift F(X, 0) = G1···Gr (given, or a cluster split
+    /// X^m · cofactor) to F ≡ G1(k)···Gr(k) modulo the parameters' degree k + 1.
+    Hensel {
+        #[command(flatten)]
+        source: PolySource,
+        /// The main variable.
+        #[arg(long, default_value = "X")]
+        var: String,
+        /// The parameters, comma-separated (e.g. alpha_m0,e_plus,f_plus).
+        #[arg(long, value_delimiter = ',', required = true)]
+        params: Vec<String>,
+        /// Values of other variables, e.g. alpha_m0=0.
+        #[arg(long, value_name = "NAME=VALUE,...")]
+        at: Option<String>,
+        /// Shift parameters first, u -> u + v (e.g. f_plus=1/230 moves to the paper's point).
+        #[arg(long, value_name = "NAME=VALUE,...")]
+        shift: Option<String>,
+        /// Scale X: X -> X/S and multiply by S^n (the (4.13) convention, new X = S*old X).
+        #[arg(long, value_name = "S")]
+        scale: Option<String>,
+        /// The initial factors of F(X, 0), separated by ';'.
+        #[arg(long, conflicts_with_all = ["split_at", "multiplicity"])]
+        factors: Option<String>,
+        /// Split at a cluster centre C (in the scaled variable): X -> X + C.
+        #[arg(
+            long,
+            value_name = "C",
+            allow_hyphen_values = true,
+            requires = "multiplicity"
+        )]
+        split_at: Option<String>,
+        /// The cluster's multiplicity M (initial factor X^M).
+        #[arg(long, value_name = "M")]
+        multiplicity: Option<usize>,
+        /// Drop terms with |coefficient| below T after the shifts (the paper uses 1e-10).
+        #[arg(long, value_name = "T")]
+        drop_below: Option<f64>,
+        /// The order k.
+        #[arg(long, default_value_t = 4)]
+        order: u32,
+        /// Print the first factor modulo (X, u)^(k+1), as the paper does for a cluster factor.
+        #[arg(long)]
+        joint: bool,
+        /// MPFR precision in bits (default 256).
+        #[arg(long, conflicts_with = "field")]
+        prec: Option<u32>,
+        /// The field: q, f64 or mpfr:BITS.
+        #[arg(long, value_parser = parse_field)]
+        field: Option<FieldSpec>,
+        /// Constant set for --aircraft (paper or derived).
+        #[arg(long, value_parser = parse_constant_set)]
+        constants: Option<ConstantSet>,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Eigenvalue (and eigenvector) perturbation series of the aircraft matrix in the
     /// parameters left free by --at, by the corrected recurrence (4.12).
     Perturb {
@@ -277,6 +333,71 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
                 verdict_at,
             };
             let (out, value) = cli::series_command(&args)?;
+            Ok((out, value, json))
+        }
+        Command::Hensel {
+            source,
+            var,
+            params,
+            at,
+            shift,
+            scale,
+            factors,
+            split_at,
+            multiplicity,
+            drop_below,
+            order,
+            joint,
+            prec,
+            field,
+            constants,
+            json,
+        } => {
+            let poly = load_poly(&source, constants)?;
+            let at = at
+                .as_deref()
+                .map(parse_assignments)
+                .transpose()?
+                .unwrap_or_default();
+            let poly = substitute_values(&poly, &at)?;
+            let shift = shift
+                .as_deref()
+                .map(parse_assignments)
+                .transpose()?
+                .unwrap_or_default();
+            let initial = match (factors, split_at, multiplicity) {
+                (Some(f), None, None) => cli::InitialFactors::Given(cli::split_factor_list(&f)),
+                (None, Some(c), Some(m)) => cli::InitialFactors::Cluster {
+                    centre: cli::parse_number(&c, "--split-at")?,
+                    multiplicity: m,
+                },
+                _ => {
+                    return Err(hensel_lab::Error::invalid(
+                        "give either --factors \"G1; G2; ...\" or --split-at C --multiplicity M",
+                    ));
+                }
+            };
+            let field = match (field, prec) {
+                (Some(f), _) => f,
+                (None, Some(p)) => FieldSpec::Mpfr(p),
+                (None, None) => FieldSpec::Mpfr(256),
+            };
+            let args = cli::HenselArgs {
+                poly,
+                var,
+                params,
+                shift,
+                scale: scale
+                    .as_deref()
+                    .map(|s| cli::parse_number(s, "--scale"))
+                    .transpose()?,
+                factors: initial,
+                drop_below,
+                order,
+                joint_truncation: joint,
+                field,
+            };
+            let (out, value) = cli::hensel_command(&args)?;
             Ok((out, value, json))
         }
         Command::Perturb {

@@ -208,3 +208,77 @@ fn perturb_agrees_with_series() {
     // the zero eigenvalue of the lateral block stays exactly zero
     assert!(p["eigenvalues"].as_array().unwrap().len() == 9);
 }
+
+/// `hensel`: a given factorisation is lifted exactly over q; the paper's cluster split in f64
+/// gives (4.16)'s 59.11·X²·alpha_m0².
+#[test]
+fn hensel_subcommand() {
+    let v = json_of(&[
+        "hensel",
+        "(X - 1 - u)*(X + 2 + u^2)",
+        "--params",
+        "u",
+        "--factors",
+        "X - 1; X + 2",
+        "--order",
+        "3",
+        "--field",
+        "q",
+        "--json",
+    ]);
+    assert_eq!(v["order"], 3);
+    let f: Vec<&str> = v["factors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s.as_str().unwrap())
+        .collect();
+    assert_eq!(f, ["X - u - 1", "u^2 + X + 2"]);
+    let v = json_of(&[
+        "hensel",
+        "--aircraft",
+        "--params",
+        "alpha_m0,e_plus,f_plus",
+        "--shift",
+        "f_plus=1/230",
+        "--scale",
+        "0.19046395263182608",
+        "--split-at",
+        "7.4044e-6",
+        "--multiplicity",
+        "3",
+        "--drop-below",
+        "1e-10",
+        "--order",
+        "4",
+        "--joint",
+        "--field",
+        "f64",
+        "--json",
+    ]);
+    let g1 = hensel_lab::poly::parse_exact(v["factors"][0].as_str().unwrap()).unwrap();
+    let e: Vec<u32> = g1
+        .vars()
+        .names()
+        .iter()
+        .map(|n| match n.as_str() {
+            "X" => 2,
+            "alpha_m0" => 2,
+            _ => 0,
+        })
+        .collect();
+    let c = g1.coeff_of(&e).to_f64();
+    assert!((c - 59.11).abs() < 0.005, "{c}");
+    let out = hensel()
+        .args([
+            "hensel",
+            "X^2 - 1 + u",
+            "--params",
+            "u",
+            "--factors",
+            "X - 1; X - 1",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}
