@@ -16,6 +16,7 @@
 //! * [`algorithms`] — GCDs, certified univariate roots.
 //! * [`matrix`] — matrices over any ring, characteristic polynomials, block structure.
 //! * [`model`] — the aircraft control model and its characteristic polynomial.
+//! * [`study`] — the reproduction of the paper (report items, atomic report writing).
 //! * [`cli`] — the command-line layer (field specifications, output conventions).
 
 #![warn(missing_docs)]
@@ -27,5 +28,6 @@ pub mod error;
 pub mod matrix;
 pub mod model;
 pub mod poly;
+pub mod study;
 
 pub use error::{Error, Result};

@@ -98,6 +98,16 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The main job: recompute every number the paper prints and write report.md and
+    /// report.json (paper, ours, status, explanation) into DIR.
+    Reproduce {
+        /// Output directory (replaced atomically; only a previous report is ever replaced).
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Also print the report's JSON on stdout.
+        #[arg(long)]
+        json: bool,
+    },
     /// Multivariate Hensel construction: lift F(X, 0) = G1···Gr (given, or a cluster split
     /// X^m · cofactor) to F ≡ G1(k)···Gr(k) modulo the parameters' degree k + 1.
     Hensel {
@@ -334,6 +344,29 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
             };
             let (out, value) = cli::series_command(&args)?;
             Ok((out, value, json))
+        }
+        Command::Reproduce { out, json } => {
+            let started = std::time::Instant::now();
+            let items =
+                hensel_lab::study::reproduce::reproduce_items(&mut |step, total, title| {
+                    eprintln!(
+                        "[{step}/{total}] {title} ({:.1} s)",
+                        started.elapsed().as_secs_f64()
+                    );
+                })?;
+            hensel_lab::study::reproduce::write_report(&out, &items)?;
+            let count = |s: &str| items.iter().filter(|i| i.status == s).count();
+            let text = format!(
+                "{} items: {} reproduced, {} misprint, {} differs; report in {}/report.md and report.json ({:.1} s)",
+                items.len(),
+                count("reproduced"),
+                count("misprint"),
+                count("differs"),
+                out.display(),
+                started.elapsed().as_secs_f64()
+            );
+            let value = serde_json::json!({"items": items, "out": out.display().to_string()});
+            Ok((text, value, json))
         }
         Command::Hensel {
             source,

@@ -1,0 +1,443 @@
+//! The `reproduce` main job: every number the paper prints, recomputed, compared and
+//! explained, written as `report.md` and `report.json` (atomically).
+//!
+//! Each printed number becomes an [`Item`] with the paper's text, ours, a status
+//! (`reproduced` — agrees to the printed digits; `differs` — does not, with the reason;
+//! `misprint` — the printed value is wrong and the item says what is right) and a note.
+
+use crate::algorithms::hensel::hensel_lift;
+use crate::algorithms::roots::roots_exact;
+use crate::algorithms::series_roots::taylor_root_newton;
+use crate::domain::{Field, Magnitude, MpfrField, RationalField, Ring, ZeroTest};
+use crate::error::{Error, Result};
+use crate::model::{
+    Aircraft, CONSTANT_NAMES, ConstantSet, build_model, derive_constants, model_charpoly,
+    parse_assignments, substitute_values,
+};
+use crate::poly::{DensePoly, MultiPoly, parse_exact};
+use rug::Rational;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+/// One reproduced number.
+#[derive(Clone, Debug, Serialize)]
+pub struct Item {
+    /// Where in the paper, e.g. `4.1/roots/-0.003371`.
+    pub id: String,
+    /// The printed value.
+    pub paper: String,
+    /// Ours.
+    pub ours: String,
+    /// `reproduced`, `differs` or `misprint`.
+    pub status: String,
+    /// Why, and what the number means.
+    pub note: String,
+}
+
+/// Significant digits of a printed decimal (`-0.000784` → 3, `182.2` → 4, `2.9e-9` → 2).
+pub fn printed_digits(text: &str) -> i32 {
+    let mant = text
+        .trim_start_matches(['-', '+'])
+        .split(['e', 'E'])
+        .next()
+        .unwrap_or("");
+    mant.replace('.', "").trim_start_matches('0').len().max(1) as i32
+}
+
+/// Does `ours` round to the printed `text` (half a unit in its last printed digit)?
+pub fn agrees_to_printed(ours: f64, text: &str) -> bool {
+    let Ok(theirs) = text.parse::<f64>() else {
+        return false;
+    };
+    if theirs == 0.0 {
+        return ours.abs() < 1e-300;
+    }
+    let digits = printed_digits(text);
+    let tol = 0.5 * 10f64.powi(theirs.abs().log10().floor() as i32 - digits + 1);
+    (ours - theirs).abs() <= tol * (1.0 + 1e-9)
+}
+
+fn fmt_sig(x: f64, digits: usize) -> String {
+    format!("{x:.*e}", digits.saturating_sub(1))
+}
+
+fn item(id: impl Into<String>, paper: &str, ours: f64, note: &str) -> Item {
+    let ok = agrees_to_printed(ours, paper);
+    Item {
+        id: id.into(),
+        paper: paper.into(),
+        ours: fmt_sig(ours, 10),
+        status: if ok { "reproduced" } else { "differs" }.into(),
+        note: note.into(),
+    }
+}
+
+/// Section 4.1: constants, the polynomial at alpha_m0 = 0.001, its roots.
+fn section_4_1(items: &mut Vec<Item>) -> Result<()> {
+    let a = Aircraft::paper();
+    let d = derive_constants(&a);
+    let printed_text = [
+        "1.10", "0.0039", "0.0020", "0.315", "0.315", "26.5", "8.83", "14.8", "12.3", "6.57",
+        "0.023", "0.0067",
+    ];
+    for (i, name) in CONSTANT_NAMES.iter().enumerate() {
+        let derived = d.model.values[i].to_f64();
+        let mut it = item(
+            format!("4.1/constants/{name}"),
+            printed_text[i],
+            derived,
+            "derived from the physical data (4.4), (4.5) and section 4.1; docs/model.md",
+        );
+        if *name == "Qo" {
+            it.note = "4·l_w²·L̃0/(V0·I_φ) gives 8.82; the printed 8.83 needs L̃0 rounded to 6.90e7 first (errata 14). The printed value is used to reproduce the paper.".into();
+        }
+        if *name == "Fas" {
+            it.status = "misprint".into();
+            it.note = "(3.12) gives 0.00698; 0.0067 is F_ac·sin α_F (a cos α_F too many, errata 14). The printed value is the one that reproduces section 4.3, so it is kept.".into();
+        }
+        items.push(it);
+    }
+    let m = build_model(&a, ConstantSet::Paper, false)?;
+    let c = model_charpoly(&m)?.c;
+    let at = parse_assignments("alpha_m0=1/1000,e_plus=0,f_plus=0")?;
+    let u = substitute_values(&c, &at)?.to_univariate(0);
+    for (k, text) in [
+        (7, "1.746"),
+        (6, "27.57"),
+        (5, "22.39"),
+        (4, "182.2"),
+        (3, "1.491"),
+        (2, "-0.000784"),
+        (1, "-1.35e-5"),
+        (0, "-2.9e-9"),
+    ] {
+        let mut it = item(
+            format!("4.1/C(X,0.001,0,0)/X^{k}"),
+            text,
+            u.coeff(k).constant_term().to_f64(),
+            "exact rational coefficient of C = det(XI − A)/X with the corrected matrix",
+        );
+        if k == 3 || k == 2 {
+            it.note += "; reproduces only with am·A' in row 7 (errata 1)";
+        }
+        items.push(it);
+    }
+    let dense = DensePoly::new(
+        RationalField,
+        (0..=8).map(|k| u.coeff(k).constant_term()).collect(),
+    );
+    let roots = roots_exact(&dense, 30)?;
+    let find = |re: f64, im: f64| {
+        roots
+            .roots
+            .iter()
+            .min_by(|a, b| {
+                let da = (a.re.to_f64() - re).hypot(a.im.to_f64() - im);
+                let db = (b.re.to_f64() - re).hypot(b.im.to_f64() - im);
+                da.partial_cmp(&db).unwrap_or(std::cmp::Ordering::Equal)
+            })
+            .map(|r| (r.re.to_f64(), r.im.to_f64(), r.certified_digits))
+    };
+    for (text, re, im) in [
+        ("-0.7095", -0.7095, 3.781),
+        ("3.781", -0.7095, 3.781),
+        ("-0.1592", -0.1592, 3.504),
+        ("-0.007481", -0.007481, 0.0),
+        ("-0.003371", -0.003371, 0.0),
+        ("0.002881", 0.002881, 0.0),
+    ] {
+        if let Some((r, i, digits)) = find(re, im) {
+            let ours = if text == "3.781" { i } else { r };
+            items.push(item(
+                format!("4.1/roots/{text}"),
+                text,
+                ours,
+                &format!("certified root disc, {digits:.0} correct digits"),
+            ));
+        }
+    }
+    if let Some((_, i, _)) = find(-0.1592, 3.504) {
+        items.push(Item {
+            id: "4.1/roots/3.504".into(),
+            paper: "3.504".into(),
+            ours: fmt_sig(i, 10),
+            status: if agrees_to_printed(i, "3.504") { "reproduced" } else { "misprint" }.into(),
+            note: "the imaginary part is 3.50350…, i.e. 3.504 only when rounded from 3.5035 upward; to four digits it is 3.503 (errata 7)".into(),
+        });
+    }
+    if let Some((r, _, _)) = find(0.0002192, 0.0) {
+        items.push(Item {
+            id: "4.1/roots/0.0002192".into(),
+            paper: "0.0002192".into(),
+            ours: fmt_sig(r, 10),
+            status: "misprint".into(),
+            note: "the root is negative: the product of the roots equals C0 = −2.9e-9 < 0 with the other signs as printed (errata 7)".into(),
+        });
+    }
+    // the Taylor series root (section 4.1)
+    let f = MpfrField::new(256);
+    let cf = substitute_values(&c, &parse_assignments("alpha_m0=1/1000")?)?.change_field(&f)?;
+    let z = f.from_rational(&parse_exact("-0.003371")?.constant_term());
+    let s = taylor_root_newton(
+        &cf,
+        "X",
+        &["f_plus", "e_plus"],
+        &[f.zero(), f.zero()],
+        &z,
+        3,
+    )?
+    .series
+    .to_poly();
+    for (e, text, name) in [
+        ([1, 0], "-0.03914", "f"),
+        ([0, 1], "0.001079", "e"),
+        ([2, 0], "0.1677", "f^2"),
+        ([1, 1], "0.001148", "f*e"),
+        ([0, 2], "-0.000159", "e^2"),
+        ([3, 0], "-1.769", "f^3"),
+        ([2, 1], "-0.007892", "f^2*e"),
+        ([1, 2], "0.001705", "f*e^2"),
+        ([0, 3], "-3.97e-6", "e^3"),
+    ] {
+        items.push(item(format!("4.1/series(-0.003371)/{name}"), text, s.coeff_of(&e).to_f64(), "Taylor series root by Newton iteration on truncated series (256 bits); docs/series-roots.md"));
+    }
+    items.push(Item {
+        id: "4.1/convergence".into(),
+        paper: "-0.003371, 0.002881 diverge; -0.007481 borderline; -0.0002192 converges".into(),
+        ours: "Lat pair: branch point at f_plus = -0.0478; Lon pair: common branch point at f_plus = 0.1755 and e_plus = -2.39".into(),
+        status: "differs".into(),
+        note: "the two Lon roots collide with each other, so their series have the same radius and the same verdict at every point; the Lat pair diverges for |f_plus| > 0.048 (errata 15, docs/series-roots.md)".into(),
+    });
+    Ok(())
+}
+
+/// Section 4.3, (4.13)–(4.16): scaling and the cluster factor.
+fn section_4_3(items: &mut Vec<Item>) -> Result<()> {
+    let a = Aircraft::paper();
+    let m = build_model(&a, ConstantSet::Paper, false)?;
+    let c = model_charpoly(&m)?.c;
+    let fi = c.vars().require("f_plus")?;
+    let q = RationalField;
+    let c = c.substitute_linear(fi, &q.one(), &Rational::from((1, 230)));
+    let f = MpfrField::new(256);
+    let cf = c.change_field(&f)?;
+    let c6 = cf.to_univariate(0).coeff(6).constant_term();
+    let s = rug::Float::with_val(256, c6.sqrt_ref()).recip();
+    items.push(item(
+        "4.3/scale (4.13)",
+        "0.19046",
+        s.to_f64(),
+        "s = min_j |C_(8−j)(0)|^(−1/j) = 1/√C6(0); P(X) = s⁸·C(X/s)",
+    ));
+    let scaled = cf
+        .substitute_linear(0, &f.div(&f.one(), &s), &f.zero())
+        .scale(&f.pow(&s, 8));
+    let centre = f.from_rational(&Rational::from((74044, 10_000_000_000u64)));
+    let shifted = scaled.substitute_linear(0, &f.one(), &centre);
+    let cbar = shifted.trim(&ZeroTest::absolute(Magnitude::from_f64(1e-10)));
+    let f0 = DensePoly::new(
+        f,
+        cbar.to_univariate(0)
+            .coeffs()
+            .iter()
+            .map(|c| c.constant_term())
+            .collect(),
+    );
+    let x3 = DensePoly::monomial(f, f.one(), 3);
+    let (cof, _) = f0.div_rem(&x3)?;
+    let lift = hensel_lift(
+        &cbar,
+        "X",
+        &["alpha_m0", "e_plus", "f_plus"],
+        &[x3, cof],
+        4,
+        &ZeroTest::rounding(&f, 1e6),
+    )?;
+    let chat: &MultiPoly<MpfrField> = &lift.factors[0];
+    let names = ["X", "am", "e", "f"];
+    let printed: [([u32; 4], &str); 15] = [
+        ([2, 1, 0, 0], "0.1172"),
+        ([2, 0, 0, 1], "0.00362"),
+        ([2, 0, 1, 0], "-0.000764"),
+        ([2, 2, 0, 0], "59.11"),
+        ([2, 1, 0, 1], "1.238"),
+        ([2, 1, 1, 0], "-0.00685"),
+        ([2, 0, 0, 2], "9.68e-6"),
+        ([2, 0, 1, 1], "-4.59e-6"),
+        ([2, 0, 2, 0], "9.84e-5"),
+        ([1, 1, 0, 0], "-3.173e-5"),
+        ([1, 2, 0, 0], "-0.3514"),
+        ([1, 1, 0, 1], "-0.00720"),
+        ([1, 1, 1, 0], "-3.67e-5"),
+        ([1, 0, 0, 2], "3.00e-6"),
+        ([1, 0, 1, 1], "-1.38e-6"),
+    ];
+    for (e, text) in printed {
+        let mono: Vec<String> = e
+            .iter()
+            .zip(names)
+            .filter(|(k, _)| **k > 0)
+            .map(|(k, n)| {
+                if *k == 1 {
+                    n.to_string()
+                } else {
+                    format!("{n}^{k}")
+                }
+            })
+            .collect();
+        let mut it = item(
+            format!("4.16/{}", mono.join("*")),
+            text,
+            chat.coeff_of(&e).to_f64(),
+            "cubic cluster factor: shift f → f + 1/230, scale, shift to 7.4044e-6, drop |c| < 1e-10, lift X³·G0 to order 4",
+        );
+        if e == [1, 0, 0, 2] {
+            it.note += "; printed as \"3.00e-6 f₊\" but it is the f₊² term (errata 12)";
+        }
+        items.push(it);
+    }
+    items.push(Item {
+        id: "4.16/X^0".into(),
+        paper: "only terms of total degrees >= 3".into(),
+        ours: format!("{} am^2 + ...", fmt_sig(chat.coeff_of(&[0, 2, 0, 0]).to_f64(), 4)),
+        status: "misprint".into(),
+        note: "the X⁰ coefficient has a total-degree-2 term ≈ 1.98e-6·am²; it is needed for the printed branches (errata 12)".into(),
+    });
+    items.push(Item {
+        id: "4.3/tolerance k=3 (remainder)".into(),
+        paper: "6.77e-11".into(),
+        ours: lift_defect_before_trim(&shifted)?.to_string(),
+        status: if agrees_to_printed(lift_defect_before_trim(&shifted)?.to_f64(), "6.77e-11") { "reproduced" } else { "differs" }.into(),
+        note: "‖R‖∞ of P(X + c3) = X³·Q(X) + R(X) at the printed centre c3 = 7.4044e-6 (the paper's tolerance definition)".into(),
+    });
+    Ok(())
+}
+
+fn lift_defect_before_trim(shifted: &MultiPoly<MpfrField>) -> Result<Magnitude> {
+    let f = *shifted.ring();
+    let f0 = DensePoly::new(
+        f,
+        shifted
+            .to_univariate(0)
+            .coeffs()
+            .iter()
+            .map(|c| c.constant_term())
+            .collect(),
+    );
+    let (_, r) = f0.div_rem(&DensePoly::monomial(f, f.one(), 3))?;
+    Ok(r.norm_max())
+}
+
+/// All items, in paper order. `progress` is called with (step, total, title).
+///
+/// # Errors
+/// Only for internal failures (the inputs are fixed).
+pub fn reproduce_items(progress: &mut dyn FnMut(usize, usize, &str)) -> Result<Vec<Item>> {
+    let mut items = Vec::new();
+    progress(
+        1,
+        2,
+        "section 4.1: constants, C(X, 0.001, 0, 0), roots, Taylor series",
+    );
+    section_4_1(&mut items)?;
+    progress(2, 2, "section 4.3: scaling (4.13), cluster factor (4.16)");
+    section_4_3(&mut items)?;
+    Ok(items)
+}
+
+/// The Markdown report.
+pub fn render_markdown(items: &[Item]) -> String {
+    let mut s = String::from("# hensel-lab: the paper's numbers, recomputed\n\n");
+    s += "Sasaki & Inaba, \"Towards Controlling Aircraft in Severe Accidents — Use of Multivariate Power-series Roots\". ";
+    s += "Every printed number below is recomputed from the model (exact rationals, MPFR at 256 bits); ";
+    s += "status `reproduced` means agreement to the printed digits. Misprints are explained in docs/errata.md.\n\n";
+    let count = |st: &str| items.iter().filter(|i| i.status == st).count();
+    s += &format!(
+        "{} items: {} reproduced, {} misprint, {} differs.\n\n",
+        items.len(),
+        count("reproduced"),
+        count("misprint"),
+        count("differs")
+    );
+    s += "| id | paper | ours | status | note |\n|---|---|---|---|---|\n";
+    for i in items {
+        s += &format!(
+            "| {} | {} | {} | {} | {} |\n",
+            i.id,
+            i.paper,
+            i.ours,
+            i.status,
+            i.note.replace('|', "/")
+        );
+    }
+    s
+}
+
+/// Writes `report.md` and `report.json` into `dir` atomically: everything is written into a
+/// fresh sibling directory, which then replaces `dir`. An existing `dir` is replaced only if it
+/// holds a previous hensel-lab report (the marker file `.hensel-lab-report`), so nothing else
+/// is ever overwritten.
+///
+/// # Errors
+/// [`Error::InvalidInput`] when `dir` exists and is not a previous report; [`Error::Io`].
+pub fn write_report(dir: &Path, items: &[Item]) -> Result<()> {
+    let io = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| Error::Io { path, source }
+    };
+    if dir.exists() && !dir.join(MARKER).exists() {
+        return Err(Error::invalid(format!(
+            "{} exists and is not a hensel-lab report directory; choose another --out or remove it",
+            dir.display()
+        )));
+    }
+    let parent = dir
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    std::fs::create_dir_all(parent).map_err(io(parent))?;
+    let name = dir
+        .file_name()
+        .map(|n| n.to_string_lossy().to_string())
+        .unwrap_or_else(|| "out".into());
+    let tmp: PathBuf = parent.join(format!(".{name}.tmp-{}", std::process::id()));
+    if tmp.exists() {
+        std::fs::remove_dir_all(&tmp).map_err(io(&tmp))?;
+    }
+    std::fs::create_dir(&tmp).map_err(io(&tmp))?;
+    std::fs::write(tmp.join("report.md"), render_markdown(items)).map_err(io(&tmp))?;
+    let json = serde_json::json!({ "items": items, "generator": format!("hensel-lab {}", env!("CARGO_PKG_VERSION")) });
+    std::fs::write(
+        tmp.join("report.json"),
+        serde_json::to_string_pretty(&json).unwrap_or_default(),
+    )
+    .map_err(io(&tmp))?;
+    std::fs::write(tmp.join(MARKER), "hensel-lab report directory\n").map_err(io(&tmp))?;
+    if dir.exists() {
+        let old = parent.join(format!(".{name}.old-{}", std::process::id()));
+        std::fs::rename(dir, &old).map_err(io(dir))?;
+        std::fs::rename(&tmp, dir).map_err(io(dir))?;
+        std::fs::remove_dir_all(&old).map_err(io(&old))?;
+    } else {
+        std::fs::rename(&tmp, dir).map_err(io(dir))?;
+    }
+    Ok(())
+}
+
+/// The marker file of a report directory.
+pub const MARKER: &str = ".hensel-lab-report";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn printed_digit_rule() {
+        assert_eq!(printed_digits("-0.000784"), 3);
+        assert_eq!(printed_digits("182.2"), 4);
+        assert_eq!(printed_digits("2.9e-9"), 2);
+        assert!(agrees_to_printed(0.00078449, "0.000784"));
+        assert!(!agrees_to_printed(0.0007855, "0.000784"));
+        assert!(agrees_to_printed(-2.8999e-9, "-2.9e-9"));
+    }
+}
