@@ -2,6 +2,7 @@
 //! Taylor series roots.
 
 pub mod collisions;
+pub mod extended_hensel;
 pub mod gcd;
 pub mod hensel;
 pub mod perturbation;
