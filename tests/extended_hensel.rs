@@ -354,3 +354,79 @@ fn bad_input_is_an_error() {
             .is_ok()
     );
 }
+
+// The CLI library file is compiled here as well (it is wired into `hensel_lab::cli` by
+// `src/cli/mod.rs`); `crate::…` paths resolve through these re-exports.
+pub use hensel_lab::{algorithms, cli, domain, error, poly};
+#[path = "../src/cli/hensel_series.rs"]
+#[allow(dead_code)]
+mod hensel_series_cli;
+
+fn cli_args(text: &str, params: &[&str], order: usize) -> hensel_series_cli::HenselSeriesArgs {
+    hensel_series_cli::HenselSeriesArgs {
+        text: text.into(),
+        var: "X".into(),
+        params: params.iter().map(|s| s.to_string()).collect(),
+        order,
+        drop_below: None,
+        field: cli::FieldSpec::Mpfr(256),
+    }
+}
+
+#[test]
+fn cli_json_shape() {
+    let mut a = cli_args("(X - b^2 - a*b)*(X^2 - a*(1 + b + a)^2)", &["a", "b"], 3);
+    a.field = cli::FieldSpec::Q;
+    let (text, j) = hensel_series_cli::hensel_series_command(&a).unwrap();
+    assert!(text.contains("Newton polygon: (3,0)-(1,1)-(0,3)"), "{text}");
+    assert_eq!(
+        j["newton_polygon"],
+        serde_json::json!([[3, "0"], [1, "1"], [0, "3"]])
+    );
+    assert_eq!(j["newton_polynomial"], "Y^3 - Y*a");
+    assert_eq!(j["branches"].as_array().unwrap().len(), 3);
+    assert_eq!(j["branches"][0]["leading"], "sqrt_a");
+    assert_eq!(j["branches"][0]["terms"][2]["degree"], "3/2");
+    assert_eq!(
+        j["branches"][0]["terms"][2]["numerator"],
+        "sqrt_a^3 + sqrt_a*b"
+    );
+    assert_eq!(j["branches"][0]["terms"][2]["denominator"], "1");
+    assert_eq!(j["branches"][2]["leading"], "a*b + b^2");
+}
+
+/// F(X, 0) = X²·(X − 1): the cluster factor of X² is split off first, far enough for the
+/// requested order; its series agree with those of the exact factor.
+#[test]
+fn cli_splits_the_cluster_first() {
+    // (X² − a + a·b·X)·(X − 1 + a + b): the cluster factor is X² + a·b·X − a exactly
+    let mut a = cli_args("(X^2 - a + a*b*X)*(X - 1 + a + b)", &["a", "b"], 4);
+    a.field = cli::FieldSpec::Q;
+    let (_, j) = hensel_series_cli::hensel_series_command(&a).unwrap();
+    assert_eq!(j["cluster"]["multiplicity"], 2);
+    assert_eq!(j["cluster"]["factor"], "X*a*b + X^2 - a");
+    let mut direct = cli_args("X^2 - a + a*b*X", &["a", "b"], 4);
+    direct.field = cli::FieldSpec::Q;
+    let (_, k) = hensel_series_cli::hensel_series_command(&direct).unwrap();
+    assert_eq!(j["branches"], k["branches"]);
+    assert_eq!(j["branches"][0]["terms"][3]["numerator"], "-1/2*sqrt_a^2*b");
+}
+
+#[test]
+fn cli_errors() {
+    for (text, params, order) in [
+        ("X^2 + 1 + a", vec!["a"], 2),
+        ("X^2 + a*w", vec!["a"], 2),
+        ("X^2 - a", vec!["a"], 1000),
+        ("X^2 - ", vec!["a"], 2),
+        ("(1 + a)*X^2 - a", vec!["a"], 2),
+        ("X^2 - a", vec![], 2),
+    ] {
+        let a = cli_args(text, &params, order);
+        let e = hensel_series_cli::hensel_series_command(&a).unwrap_err();
+        assert_eq!(cli::exit_code(&e), cli::EXIT_BAD_INPUT, "{text}: {e}");
+    }
+    let mut a = cli_args("X^2 - a", &["a"], 2);
+    a.drop_below = Some(f64::NAN);
+    assert!(hensel_series_cli::hensel_series_command(&a).is_err());
+}

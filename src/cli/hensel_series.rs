@@ -1,0 +1,307 @@
+//! `hensel-lab hensel-series`: the extended Hensel construction at a singular point as
+//! library code (text and JSON output).
+//!
+//! Input: an exact polynomial `F(X, u)` with a constant leading coefficient in X, already
+//! shifted so that the singular point is `X = 0, u = 0`. Two forms are accepted:
+//!
+//! * `F(X, 0) = c·Xⁿ` (e.g. a cluster factor such as Ĉ of (4.16)): expanded directly;
+//! * `F(X, 0) = Xᵐ·G0(X)` with `G0(0) ≠ 0` and `deg G0 > 0`: the cluster factor of `Xᵐ` is
+//!   first split off by the generalized Hensel construction (lifted in the total degree of u
+//!   far enough that every Hensel-series term up to the requested order is exact), then
+//!   expanded.
+
+use crate::algorithms::extended_hensel::{HenselSeries, SquareRoots, hensel_series};
+use crate::algorithms::hensel::hensel_lift;
+use crate::cli::FieldSpec;
+use crate::domain::{
+    ComplexF64Field, ComplexMpfrField, ConvertExact, F64Field, Magnitude, MpfrField, RationalField,
+    ZeroTest,
+};
+use crate::error::{Error, Result};
+use crate::poly::{DensePoly, MultiPoly, parse_exact};
+use serde_json::{Value, json};
+
+/// Arguments of `hensel-series`.
+#[derive(Clone, Debug)]
+pub struct HenselSeriesArgs {
+    /// The polynomial text (exact; decimals are read as exact rationals).
+    pub text: String,
+    /// The main variable.
+    pub var: String,
+    /// The parameters u.
+    pub params: Vec<String>,
+    /// The order K: terms `y_0..y_K` of every branch.
+    pub order: usize,
+    /// Drop every term of the input (and of a split-off cluster factor) whose coefficient
+    /// has absolute value below this (the paper's 1e-10 of Example 1).
+    pub drop_below: Option<f64>,
+    /// The field: default `mpfr:256` (`q`, `f64`, `mpfr:BITS`, complex versions).
+    pub field: FieldSpec,
+}
+
+/// The largest accepted order (the work grows like K³ products of rational functions).
+pub const MAX_ORDER: usize = 40;
+
+/// Runs `hensel-series`: returns the text report and the JSON object
+/// `{"newton_polygon": [[i, "ord"], …], "newton_polynomial": "…", "branches": [{"leading":
+/// "…", "terms": [{"degree": "3/2", "numerator": "…", "denominator": "…"}]}], …}`.
+///
+/// # Algorithm
+/// Parse exactly, round once to the field, optionally drop tiny terms, split off the
+/// cluster factor of `Xᵐ` if `F(X, 0)` has a cofactor (Hensel lifting to the u-degree
+/// `max_edges ⌈(K + q·o_r + p·i_r)/q⌉` that the requested order needs, repeated if the
+/// lifted factor's polygon asks for more), then
+/// [`hensel_series`](crate::algorithms::extended_hensel::hensel_series) (Sasaki–Kako 1999;
+/// Sasaki–Inaba 2000).
+///
+/// # Errors
+/// [`Error::Parse`] for bad text; [`Error::InvalidInput`] when a variable is neither the
+/// main variable nor a parameter, the order exceeds [`MAX_ORDER`], the field is `q-num`,
+/// the leading coefficient is not constant, or `F(X, 0)` has no `Xᵐ` (m ≥ 1) as its lowest
+/// part.
+pub fn hensel_series_command(args: &HenselSeriesArgs) -> Result<(String, Value)> {
+    if args.order > MAX_ORDER {
+        return Err(Error::invalid(format!(
+            "--order {} is above the limit {MAX_ORDER}",
+            args.order
+        )));
+    }
+    if args.params.is_empty() {
+        return Err(Error::invalid("give the parameters with --params"));
+    }
+    if let Some(t) = args.drop_below
+        && !(t.is_finite() && t >= 0.0)
+    {
+        return Err(Error::invalid("--drop-below must be a non-negative number"));
+    }
+    let f = parse_exact(&args.text)?;
+    match args.field {
+        FieldSpec::Q => run(&RationalField, &f, args),
+        FieldSpec::F64 => run(&F64Field, &f, args),
+        FieldSpec::Mpfr(bits) => run(&MpfrField::try_new(bits)?, &f, args),
+        FieldSpec::ComplexF64 => run(&ComplexF64Field, &f, args),
+        FieldSpec::ComplexMpfr(bits) => run(&ComplexMpfrField::try_new(bits)?, &f, args),
+        FieldSpec::QNum => Err(Error::invalid(
+            "hensel-series runs over q, f64, mpfr:BITS and their complex versions, not q-num",
+        )),
+    }
+}
+
+fn frac(p: u64, q: u64) -> String {
+    if q == 1 {
+        p.to_string()
+    } else {
+        format!("{p}/{q}")
+    }
+}
+
+/// The u-degree up to which the input must be known so that y_0..y_K are exact.
+fn needed_degree<F: SquareRoots>(s: &HenselSeries<F>, order: usize) -> u64 {
+    s.polygon
+        .edges
+        .iter()
+        .map(|e| {
+            let (p, q) = e.slope;
+            (order as u64 + q * e.right.1 + p * e.right.0 as u64).div_ceil(q)
+        })
+        .max()
+        .unwrap_or(0)
+}
+
+fn run<F: SquareRoots + ConvertExact>(
+    field: &F,
+    f: &MultiPoly<RationalField>,
+    args: &HenselSeriesArgs,
+) -> Result<(String, Value)> {
+    let params: Vec<&str> = args.params.iter().map(String::as_str).collect();
+    let x = args.var.as_str();
+    let vars = crate::poly::Vars::new(std::iter::once(x).chain(params.iter().copied()))?;
+    let f = f.with_vars(&vars).map_err(|_| {
+        Error::invalid(format!(
+            "the polynomial contains variables other than {x} and the parameters {}",
+            params.join(", ")
+        ))
+    })?;
+    let mut fk = f.change_field(field)?;
+    let drop = |p: &MultiPoly<F>| match args.drop_below {
+        Some(t) => p.trim(&ZeroTest::absolute(Magnitude::from_f64(t))),
+        None => p.clone(),
+    };
+    fk = drop(&fk);
+    let n = fk.degree_in(0).unwrap_or(0) as usize;
+    if n == 0 {
+        return Err(Error::invalid(format!(
+            "the polynomial has degree 0 in {x}"
+        )));
+    }
+    let u = fk.to_univariate(0);
+    if !u.leading().is_constant() {
+        return Err(Error::invalid(format!(
+            "the leading coefficient in {x} depends on the parameters; the construction needs a constant one"
+        )));
+    }
+    let f0: Vec<F::Element> = u.coeffs().iter().map(|c| c.constant_term()).collect();
+    let m = f0.iter().position(|c| !field.is_zero(c)).unwrap_or(n);
+    if m == 0 {
+        return Err(Error::invalid(format!(
+            "F({x}, 0) does not vanish at {x} = 0: shift {x} (and the parameters) to the singular point first"
+        )));
+    }
+    let mut cluster = Value::Null;
+    let target = if m == n {
+        fk.clone()
+    } else {
+        let ring = field.clone();
+        let xm = DensePoly::monomial(ring.clone(), ring.one(), m);
+        let g0 = DensePoly::new(ring.clone(), f0[m..].to_vec());
+        let test = ZeroTest::rounding(field, 1e6);
+        let mut degree = (args.order + n) as u64;
+        let mut factor;
+        let mut rounds = 0;
+        loop {
+            let lift = hensel_lift(
+                &fk,
+                x,
+                &params,
+                &[xm.clone(), g0.clone()],
+                degree as u32,
+                &test,
+            )?;
+            factor = drop(&lift.factors[0].trim(&test));
+            let s = hensel_series(&factor, x, &params, args.order)?;
+            let need = needed_degree(&s, args.order);
+            rounds += 1;
+            if need <= degree || rounds >= 4 {
+                break;
+            }
+            degree = need;
+        }
+        cluster = json!({"multiplicity": m, "lift_degree": degree, "factor": factor.to_string()});
+        factor
+    };
+    let s = hensel_series(&target, x, &params, args.order)?;
+    let polygon: Vec<Value> = s
+        .polygon
+        .vertices
+        .iter()
+        .map(|(i, o)| json!([i, o.to_string()]))
+        .collect();
+    let edges: Vec<Value> = s
+        .polygon
+        .edges
+        .iter()
+        .map(|e| {
+            json!({
+                "slope": frac(e.slope.0, e.slope.1),
+                "from": [e.right.0, e.right.1.to_string()],
+                "to": [e.left.0, e.left.1.to_string()],
+                "newton_polynomial": e.polynomial.to_string(),
+            })
+        })
+        .collect();
+    let mut text = String::new();
+    text.push_str(&format!(
+        "Newton polygon: {}\n",
+        s.polygon
+            .vertices
+            .iter()
+            .map(|(i, o)| format!("({i},{o})"))
+            .collect::<Vec<_>>()
+            .join("-")
+    ));
+    for (k, e) in s.polygon.edges.iter().enumerate() {
+        text.push_str(&format!(
+            "edge {k}: slope {}, Newton polynomial (X = tau^({})*Y): {}\n",
+            frac(e.slope.0, e.slope.1),
+            frac(e.slope.0, e.slope.1),
+            e.polynomial
+        ));
+    }
+    if s.polygon.zero_roots > 0 {
+        text.push_str(&format!(
+            "exact root {x} = 0 of multiplicity {}\n",
+            s.polygon.zero_roots
+        ));
+    }
+    let mut branches = Vec::new();
+    for (bi, b) in s.branches.iter().enumerate() {
+        let rad: Vec<Value> = b
+            .radicals
+            .iter()
+            .map(|r| json!({"param": r.param, "var": r.var}))
+            .collect();
+        let show = |num: &MultiPoly<F>, den: &MultiPoly<F>| -> String {
+            if den.is_constant() && field.is_one(&den.constant_term()) {
+                num.to_string()
+            } else {
+                format!("({num})/({den})")
+            }
+        };
+        let terms: Vec<Value> = b
+            .terms
+            .iter()
+            .map(|t| {
+                json!({
+                    "k": t.k,
+                    "degree": frac(t.degree.0, t.degree.1),
+                    "numerator": t.numerator.to_string(),
+                    "denominator": t.denominator.to_string(),
+                })
+            })
+            .collect();
+        let leading = show(&b.terms[0].numerator, &b.terms[0].denominator);
+        text.push_str(&format!(
+            "branch {bi} (edge {}, {}{}):\n",
+            b.edge,
+            match b.sign {
+                1 => "+sqrt of the discriminant",
+                -1 => "-sqrt of the discriminant",
+                _ => "linear factor",
+            },
+            b.radicals
+                .iter()
+                .map(|r| format!(", {} = {}^2", r.param, r.var))
+                .collect::<String>()
+        ));
+        for t in &b.terms {
+            text.push_str(&format!(
+                "  degree {}: {}\n",
+                frac(t.degree.0, t.degree.1),
+                show(&t.numerator, &t.denominator)
+            ));
+        }
+        branches.push(json!({
+            "edge": b.edge,
+            "slope": frac(b.slope.0, b.slope.1),
+            "sign": b.sign,
+            "radicals": rad,
+            "leading": leading,
+            "terms": terms,
+        }));
+    }
+    let unresolved: Vec<Value> = s
+        .unresolved
+        .iter()
+        .map(|u| {
+            text.push_str(&format!(
+                "edge {}: factor {} not expanded: {}\n",
+                u.edge, u.factor, u.reason
+            ));
+            json!({"edge": u.edge, "factor": u.factor.to_string(), "reason": u.reason})
+        })
+        .collect();
+    let json = json!({
+        "field": field.name(),
+        "var": x,
+        "params": args.params,
+        "order": args.order,
+        "cluster": cluster,
+        "newton_polygon": polygon,
+        "newton_polynomial": s.polygon.edges.first().map(|e| e.polynomial.to_string()),
+        "edges": edges,
+        "zero_roots": s.polygon.zero_roots,
+        "branches": branches,
+        "unresolved": unresolved,
+    });
+    Ok((text, json))
+}
