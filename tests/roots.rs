@@ -8,7 +8,6 @@
 
 mod common;
 
-use common::config;
 use hensel_lab::Error;
 use hensel_lab::algorithms::gcd::{
     gcd_primitive_prs, gcd_q, proves_squarefree_mod_p, squarefree_q, squarefree_yun,
@@ -29,6 +28,15 @@ use rug::{Complex, Float, Integer, Rational};
 // ---------------------------------------------------------------------------------------
 // helpers
 // ---------------------------------------------------------------------------------------
+
+/// The shared case count ([`common::config`]), with shrinking bounded so that a failure is
+/// reported promptly.
+fn config(factor: f64) -> ProptestConfig {
+    ProptestConfig {
+        max_shrink_iters: 512,
+        ..common::config(factor)
+    }
+}
 
 fn q(n: i64, d: u32) -> Rational {
     Rational::from((n, d))
@@ -73,7 +81,7 @@ fn poly_from_known(known: &[Known], lead: &Rational) -> DensePoly<RationalField>
                 RationalField,
                 vec![
                     Rational::from(a * a) + Rational::from(b * b),
-                    Rational::from(-2 * a.clone()),
+                    -2 * a.clone(),
                     Rational::from(1),
                 ],
             )
@@ -253,6 +261,44 @@ proptest! {
         }
     }
 
+    /// Pairs `a ± b·i` with tiny `b` next to real roots, at a pinned low precision: whatever
+    /// is resolved, no non-real root is ever flagged real, and every disc owns its count.
+    #[test]
+    fn near_real_axis_pairs_at_pinned_precision(
+        a in small_rational(),
+        b_exp in 4u32..=30,
+        shift_exp in 3u32..=30,
+        prec in prop::sample::select(vec![64u32, 96, 128, 200]),
+    ) {
+        let b = ten_pow(-(b_exp as i32));
+        let pair = Known { re: a.clone(), im: b, mult: 1 };
+        let near = real(&a + ten_pow(-(shift_exp as i32)), 1);
+        let known = vec![pair, near, real(Rational::from(&a - 1), 1)];
+        let p = poly_from_known(&known, &q(2, 3));
+        let set = roots_exact_with(&p, &RootOptions::new(20).precision(prec, prec)).unwrap();
+        check_against_known(&set, &with_conjugates(&known), true);
+    }
+
+    /// Clusters of 2–4 roots spaced `10^-e` apart, plus other roots, at a pinned precision:
+    /// clusters either resolve or come back as one disc owning all of them.
+    #[test]
+    fn clusters_at_pinned_precision(
+        centre in small_rational(),
+        m in 2usize..=4,
+        e in 3u32..=25,
+        others in prop::collection::vec(small_rational(), 0..=3),
+        prec in prop::sample::select(vec![64u32, 96, 128, 256]),
+    ) {
+        let step = ten_pow(-(e as i32));
+        let mut roots: Vec<Rational> =
+            (0..m).map(|k| &centre + Rational::from(&step * k as u32)).collect();
+        roots.extend(others);
+        let known = known_from(&roots);
+        let p = poly_from_known(&known, &Rational::from(1));
+        let set = roots_exact_with(&p, &RootOptions::new(10).precision(prec, prec)).unwrap();
+        check_against_known(&set, &known, true);
+    }
+
     /// The raw certificate: whatever the centres (random perturbations of the true roots,
     /// sometimes large), every connected component of m discs contains exactly m roots —
     /// checked with exact rational overlap tests.
@@ -268,7 +314,7 @@ proptest! {
             .zip(&noise)
             .map(|(r, &(a, b, s))| {
                 let scale = Rational::from((1, Integer::from(1) << s));
-                let re = Rational::from(r + Rational::from(a) * &scale / 1000);
+                let re = r + Rational::from(a) * &scale / 1000;
                 let im = Rational::from(b) * &scale / 1000;
                 Complex::with_val(64, (&re, &im))
             })
@@ -279,7 +325,7 @@ proptest! {
         let disc_contains = |i: usize, x: &Rational| match radii[i].to_rational() {
             None => true,
             Some(r) => {
-                let dr = Rational::from(x - centres[i].real().to_rational().unwrap());
+                let dr = x - centres[i].real().to_rational().unwrap();
                 let di = centres[i].imag().to_rational().unwrap();
                 Rational::from(&dr * &dr) + Rational::from(&di * &di) <= Rational::from(&r * &r)
             }

@@ -217,7 +217,7 @@ fn integer_primitive(p: &DensePoly<RationalField>) -> Vec<Integer> {
     let ints: Vec<Integer> = p
         .coeffs()
         .iter()
-        .map(|c| Integer::from(c.numer() * Integer::from(&lcm / c.denom())))
+        .map(|c| c.numer() * Integer::from(&lcm / c.denom()))
         .collect();
     primitive(ints)
 }

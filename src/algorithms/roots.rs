@@ -11,7 +11,9 @@
 //!   exactly, the square-free decomposition is exact (Yun, [`crate::algorithms::gcd`]), so
 //!   multiplicities are exact; each square-free factor is solved in `ComplexMpfrField` with
 //!   the precision doubled until every root is isolated and has the requested number of
-//!   correct digits, or a precision cap is reached.
+//!   correct digits, or a precision cap is reached. The first stage starts from an f64 Aberth
+//!   run when the coefficients fit in f64 (a cheap starting point, nothing more), else from
+//!   the Newton polygon.
 //! * [`roots_exact_complex_with`] — a polynomial over Q(i) (no square-free decomposition:
 //!   multiple roots show up as clusters).
 //! * [`roots_mpfr`], [`roots_complex_mpfr`] — MPFR coefficients, taken as the exact binary
@@ -122,8 +124,10 @@ pub struct Root {
     pub multiplicity: usize,
     /// Whether the disc holds one distinct root or an unresolved cluster.
     pub kind: RootKind,
-    /// True when the root is proved real (only for [`RootKind::Isolated`] discs of real
-    /// polynomials); `false` means "not proved", not "proved non-real".
+    /// True when the root is proved real: an exact real root (zero, or the root of a linear
+    /// factor), or an [`RootKind::Isolated`] disc of a real polynomial that passes the
+    /// conjugate test of the module documentation. `false` means "not proved", not "proved
+    /// non-real".
     pub is_real: bool,
     /// A lower bound of the number of correct significant decimal digits of the centre for
     /// every root in the disc: `−log10` of a bound of the relative error (`f64::INFINITY`
@@ -572,7 +576,8 @@ pub fn initial_approximations<C: ComplexField>(
 /// For each root in turn, `N = p(z_i)/p'(z_i)` (Horner for `|z_i| ≤ 1`; for `|z_i| > 1` the
 /// reversed polynomial in `1/z_i`, `N = z_i/(n − y R'(y)/R(y))`, which cannot overflow), then
 /// `z_i ← z_i − N/(1 − N Σ_{j≠i} 1/(z_i − z_j))` using the already updated `z_j` (Gauss–
-/// Seidel). A root stops moving when its residual is negligible under
+/// Seidel; the inverses `1/(z_i − z_j)` as `conj(d)/|d|²` with real operations). A root stops
+/// moving when its residual is negligible under
 /// `ZeroTest::relative(4(n+1)u)` relative to `Σ|a_k||z|^k` (the rounding level of Horner),
 /// or its correction is negligible under `ZeroTest::relative(4u)` relative to `|z_i|`. Exact
 /// collisions and singular denominators perturb the point by `√u` relative. Convergence is
@@ -764,14 +769,14 @@ impl<C: ComplexField> Evaluator<'_, C> {
 
 /// `z·(1 + √u·(0.6 + 0.8i))` (or `√u·(0.6 + 0.8i)` for `z = 0`).
 fn perturb<C: ComplexField>(field: &C, z: &C::Element, u: Magnitude) -> C::Element {
-    let delta = u.sqrt().max(Magnitude::pow2(-200)).min(Magnitude::pow2(-8));
+    let delta = u.sqrt().min(Magnitude::pow2(-8));
     let d = delta
         .to_rational()
         .unwrap_or_else(|| Rational::from((1, 256)));
     let e = field
         .from_rational_parts(
-            &Rational::from(&d * Rational::from((3, 5))),
-            &Rational::from(&d * Rational::from((4, 5))),
+            &(&d * Rational::from((3, 5))),
+            &(&d * Rational::from((4, 5))),
         )
         .unwrap_or_else(|_| field.one());
     if field.is_zero(z) {
@@ -907,6 +912,10 @@ fn abs_up(z: &Complex) -> Magnitude {
 }
 
 fn abs_down(z: &Complex) -> Magnitude {
+    if !z.real().is_finite() || !z.imag().is_finite() {
+        // an overflowed or undefined value carries no lower bound
+        return Magnitude::ZERO;
+    }
     let a = Magnitude::from_float_down(z.real());
     let b = Magnitude::from_float_down(z.imag());
     a.mul_down(a).add_down(b.mul_down(b)).sqrt_down()
@@ -960,6 +969,12 @@ fn certify(p: &ExactPoly, centres: &[Complex], ctx: &Bounds) -> (Vec<Magnitude>,
     let n = p.degree();
     let infinite = || vec![Magnitude::INFINITY; n];
     let mut dist = vec![Magnitude::ZERO; n * n];
+    if centres
+        .iter()
+        .any(|z| !z.real().is_finite() || !z.imag().is_finite())
+    {
+        return (infinite(), dist);
+    }
     for i in 0..n {
         for j in i + 1..n {
             let d = ctx.dist_down(&centres[i], &centres[j]);
@@ -1281,10 +1296,10 @@ impl Plan {
         let cap = opts
             .max_precision
             .unwrap_or_else(|| (64 * opts.digits + 4096).min(MAX_WORKING_PRECISION));
-        let start = opts
-            .start_precision
-            .unwrap_or_else(|| input_precision.unwrap_or(digit_bits + 32).max(64))
-            .min(cap.max(opts.start_precision.unwrap_or(0)));
+        let start = match opts.start_precision {
+            Some(start) => start,
+            None => input_precision.unwrap_or(digit_bits + 32).max(64).min(cap),
+        };
         for prec in [start, cap] {
             if prec > MAX_WORKING_PRECISION {
                 return Err(Error::invalid(format!(
@@ -1424,8 +1439,13 @@ fn escalate(factors: Vec<(ExactPoly, usize)>, zeros: usize, plan: &Plan) -> Resu
             }
         }
         if factors.iter().all(|f| f.done) || prec >= plan.cap {
+            let centre_bits = merged
+                .iter()
+                .map(|d| d.centre.prec().0.max(d.centre.prec().1))
+                .max()
+                .unwrap_or(prec);
             return Ok(RootSet {
-                precision_bits: prec,
+                precision_bits: prec.max(centre_bits),
                 target_digits: plan.digits,
                 roots: to_roots(merged, plan.digits),
             });
@@ -1437,7 +1457,7 @@ fn escalate(factors: Vec<(ExactPoly, usize)>, zeros: usize, plan: &Plan) -> Resu
 /// Solves one factor at `prec` bits, updating its approximations and discs.
 fn run_stage(f: &mut Factor, idx: usize, prec: u32, plan: &Plan) -> Result<()> {
     if f.poly.degree() == 1 {
-        let bits = prec.max(digits_to_bits(plan.digits) + 8);
+        let bits = prec.max((digits_to_bits(plan.digits) + 8).min(plan.cap));
         f.discs = vec![linear_disc(&f.poly, bits, f.mult, idx)];
         return Ok(());
     }
@@ -1577,7 +1597,7 @@ mod tests {
         assert!(d.radius.is_zero() && d.real && *d.centre.real() == 0.75);
         let p = ExactPoly::new(vec![q(-1, 3), q(1, 1)], vec![q(0, 1), q(0, 1)]).unwrap();
         let d = linear_disc(&p, 64, 1, 0);
-        let err = Rational::from(d.centre.real().to_rational().unwrap() - q(1, 3));
+        let err = d.centre.real().to_rational().unwrap() - q(1, 3);
         assert!(!d.radius.is_zero());
         assert!(d.radius.to_rational().unwrap() >= err.abs());
     }
