@@ -164,6 +164,37 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Hensel series of the roots of F(X, u) at a singular point (the extended Hensel
+    /// construction): F(X, 0) = X^n, or X^n as the lowest part of F(X, 0) (that cluster
+    /// factor is split off first).
+    HenselSeries {
+        /// The polynomial, already shifted to the singular point.
+        expr: Option<String>,
+        /// Read the polynomial from a file.
+        #[arg(long, value_name = "F")]
+        file: Option<PathBuf>,
+        /// The main variable.
+        #[arg(long, default_value = "X")]
+        var: String,
+        /// The parameters, comma-separated.
+        #[arg(long, value_delimiter = ',', required = true)]
+        params: Vec<String>,
+        /// The order of the expansion.
+        #[arg(long, default_value_t = 4)]
+        order: usize,
+        /// Drop terms with |coefficient| below T first.
+        #[arg(long, value_name = "T")]
+        drop_below: Option<f64>,
+        /// MPFR precision in bits (default 256).
+        #[arg(long, conflicts_with = "field")]
+        prec: Option<u32>,
+        /// The field: q, f64 or mpfr:BITS.
+        #[arg(long, value_parser = parse_field)]
+        field: Option<FieldSpec>,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Eigenvalue (and eigenvector) perturbation series of the aircraft matrix in the
     /// parameters left free by --at, by the corrected recurrence (4.12).
     Perturb {
@@ -325,11 +356,7 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
                 .map(|d| parse_directions(d, params.len()))
                 .transpose()?
                 .unwrap_or_default();
-            let field = match (field, prec) {
-                (Some(f), _) => f,
-                (None, Some(p)) => FieldSpec::Mpfr(p),
-                (None, None) => FieldSpec::Mpfr(256),
-            };
+            let field = field_or_prec(field, prec);
             let args = cli::SeriesArgs {
                 poly,
                 var,
@@ -410,11 +437,7 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
                     ));
                 }
             };
-            let field = match (field, prec) {
-                (Some(f), _) => f,
-                (None, Some(p)) => FieldSpec::Mpfr(p),
-                (None, None) => FieldSpec::Mpfr(256),
-            };
+            let field = field_or_prec(field, prec);
             let args = cli::HenselArgs {
                 poly,
                 var,
@@ -431,6 +454,28 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
                 field,
             };
             let (out, value) = cli::hensel_command(&args)?;
+            Ok((out, value, json))
+        }
+        Command::HenselSeries {
+            expr,
+            file,
+            var,
+            params,
+            order,
+            drop_below,
+            prec,
+            field,
+            json,
+        } => {
+            let text = cli::expression_source(expr.as_deref(), file.as_deref())?;
+            let (out, value) = cli::hensel_series_command(&cli::HenselSeriesArgs {
+                text,
+                var,
+                params,
+                order,
+                drop_below,
+                field: field_or_prec(field, prec),
+            })?;
             Ok((out, value, json))
         }
         Command::Perturb {
@@ -491,6 +536,11 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
             Ok((out, value, json))
         }
     }
+}
+
+/// `--field` if given, else MPFR at `--prec` bits (default 256).
+fn field_or_prec(field: Option<FieldSpec>, prec: Option<u32>) -> FieldSpec {
+    field.unwrap_or(FieldSpec::Mpfr(prec.unwrap_or(256)))
 }
 
 fn load_poly(

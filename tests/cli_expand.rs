@@ -1,22 +1,10 @@
 //! The `expand` subcommand end to end: exact output, correctly rounded MPFR and f64 output,
 //! JSON conventions, positioned errors with exit code 2, `--help`.
 
-use assert_cmd::Command;
+mod common;
+
+use common::{hensel, json_of};
 use rug::{Float, Rational};
-
-fn hensel() -> Command {
-    Command::cargo_bin("hensel-lab").unwrap()
-}
-
-fn json_of(args: &[&str]) -> serde_json::Value {
-    let out = hensel().args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
-}
 
 #[test]
 fn exact_expansion_as_json() {

@@ -1,24 +1,8 @@
 //! `model` and `charpoly` end to end.
 
-use assert_cmd::Command;
+mod common;
 
-fn hensel() -> Command {
-    Command::cargo_bin("hensel-lab").unwrap()
-}
-
-fn json_of(args: &[&str]) -> serde_json::Value {
-    let out = hensel().args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
-}
-
-fn fixture() -> serde_json::Value {
-    serde_json::from_str(include_str!("fixtures/aircraft_reference.json")).unwrap()
-}
+use common::{fixture, hensel, json_of};
 
 #[test]
 fn charpoly_json_has_poly_and_factors() {

@@ -1,24 +1,8 @@
 //! `roots` and `series` end to end.
 
-use assert_cmd::Command;
+mod common;
 
-fn hensel() -> Command {
-    Command::cargo_bin("hensel-lab").unwrap()
-}
-
-fn json_of(args: &[&str]) -> serde_json::Value {
-    let out = hensel().args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
-}
-
-fn fixture() -> serde_json::Value {
-    serde_json::from_str(include_str!("fixtures/aircraft_reference.json")).unwrap()
-}
+use common::{fixture, hensel, json_of};
 
 /// Section 4.1: the roots of C(X, 0.001, 0, 0), against the independent 40-digit values;
 /// the paper's "0.0002192" is really negative (misprint 7).

@@ -355,12 +355,8 @@ fn bad_input_is_an_error() {
     );
 }
 
-// The CLI library file is compiled here as well (it is wired into `hensel_lab::cli` by
-// `src/cli/mod.rs`); `crate::…` paths resolve through these re-exports.
-pub use hensel_lab::{algorithms, cli, domain, error, poly};
-#[path = "../src/cli/hensel_series.rs"]
-#[allow(dead_code)]
-mod hensel_series_cli;
+use hensel_lab::cli;
+use hensel_lab::cli as hensel_series_cli;
 
 fn cli_args(text: &str, params: &[&str], order: usize) -> hensel_series_cli::HenselSeriesArgs {
     hensel_series_cli::HenselSeriesArgs {

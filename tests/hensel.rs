@@ -5,7 +5,6 @@ mod common;
 
 use hensel_lab::algorithms::hensel::*;
 use hensel_lab::domain::*;
-use hensel_lab::model::*;
 use hensel_lab::poly::{DensePoly, MultiPoly, Vars};
 use proptest::prelude::*;
 use rug::Rational;
@@ -171,26 +170,14 @@ fn bad_initial_factors_are_errors() {
 /// coefficients of (4.16) (including the underlined −3.173e-5·alpha_m0).
 #[test]
 fn cluster_factor_of_example_1() {
-    let m = build_model(&Aircraft::paper(), ConstantSet::Paper, false).unwrap();
-    let c = model_charpoly(&m).unwrap().c;
-    let fi = c.vars().require("f_plus").unwrap();
-    let q = RationalField;
-    let c = c.substitute_linear(fi, &q.one(), &Rational::from((1, 230)));
-    let f = MpfrField::new(256);
-    let cf = c.change_field(&f).unwrap();
-    let c6 = cf.to_univariate(0).coeff(6).constant_term();
-    let s = rug::Float::with_val(256, c6.sqrt_ref()).recip();
+    let (_, s) = hensel_lab::study::example1::scaled_polynomial(256).unwrap();
     assert!(
         (s.to_f64() - 0.19046).abs() < 1e-5,
         "the paper's X → 0.19046X"
     );
-    let scaled = cf
-        .substitute_linear(0, &f.div(&f.one(), &s), &f.zero())
-        .scale(&f.pow(&s, 8));
-    let centre = f.from_rational(&Rational::from((74044, 10_000_000_000u64)));
-    let cbar = scaled
-        .substitute_linear(0, &f.one(), &centre)
-        .trim(&ZeroTest::absolute(Magnitude::from_f64(1e-10)));
+    let centre = hensel_lab::study::example1::printed_centre();
+    let cbar = hensel_lab::study::example1::cbar(256, &centre, 1e-10).unwrap();
+    let f = *cbar.ring();
     let f0 = DensePoly::new(
         f,
         cbar.to_univariate(0)
@@ -199,21 +186,12 @@ fn cluster_factor_of_example_1() {
             .map(|c| c.constant_term())
             .collect(),
     );
-    let x3 = DensePoly::monomial(f, f.one(), 3);
-    let (cofactor, rem) = f0.div_rem(&x3).unwrap();
+    let (_, rem) = f0.div_rem(&DensePoly::monomial(f, f.one(), 3)).unwrap();
     assert!(
         rem.is_zero(),
         "after dropping the tiny terms C̄(X, 0) = X³·G0 exactly"
     );
-    let lift = hensel_lift(
-        &cbar,
-        "X",
-        &["alpha_m0", "e_plus", "f_plus"],
-        &[x3, cofactor],
-        4,
-        &ZeroTest::rounding(&f, 1e6),
-    )
-    .unwrap();
+    let lift = hensel_lab::study::example1::cluster_factor(256, &centre, 1e-10, 4).unwrap();
     let chat = &lift.factors[0];
     // (4.16); exponents [X, alpha_m0, e_plus, f_plus]; "3.00e-6 f_plus" is f_plus² (misprint 12)
     let printed: [([u32; 4], &str); 15] = [

@@ -77,7 +77,9 @@ proptest! {
         let s = taylor_root_newton(&fm, "X", &["u", "v"], &[m.zero(), m.zero()], &r0, order).unwrap();
         let exact = Series::new(r.with_vars(s.series.vars()).unwrap(), order).to_poly().change_field(&m).unwrap();
         let diff = s.series.to_poly().sub(&exact);
-        prop_assert!(diff.norm_max() <= m.unit_roundoff() * Magnitude::from_f64(1e6) * exact.norm_max().max(Magnitude::ONE));
+        // rounding errors in the degree-d terms scale like ‖r‖^d (products of d coefficients)
+        let scale = exact.norm_max().max(Magnitude::ONE).powf(order as f64 + 1.0);
+        prop_assert!(diff.norm_max() <= m.unit_roundoff() * Magnitude::from_f64(1e6) * scale);
     }
 }
 

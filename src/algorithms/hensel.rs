@@ -141,6 +141,22 @@ impl<F: Field> HenselLift<F> {
     }
 }
 
+/// F over the variable list `[x, params…]`.
+fn in_main_and_params<F: Field>(
+    f: &MultiPoly<F>,
+    x: &str,
+    params: &[&str],
+) -> Result<(Vars, MultiPoly<F>)> {
+    let vars = Vars::new(std::iter::once(x).chain(params.iter().copied()))?;
+    let f = f.with_vars(&vars).map_err(|_| {
+        Error::invalid(format!(
+            "F contains variables other than {x} and the parameters {}; give their values first",
+            params.join(", ")
+        ))
+    })?;
+    Ok((vars, f))
+}
+
 fn u_degree(e: &[u32]) -> u64 {
     e[1..].iter().map(|&x| x as u64).sum()
 }
@@ -200,13 +216,7 @@ pub fn hensel_lift<F: Field>(
     test: &ZeroTest,
 ) -> Result<HenselLift<F>> {
     let ring = f.ring().clone();
-    let vars = Vars::new(std::iter::once(x).chain(params.iter().copied()))?;
-    let f = f.with_vars(&vars).map_err(|_| {
-        Error::invalid(format!(
-            "F contains variables other than {x} and the parameters {}; give their values first",
-            params.join(", ")
-        ))
-    })?;
+    let (vars, f) = in_main_and_params(f, x, params)?;
     let u = f.to_univariate(0);
     let lead = u.leading();
     if !lead.is_constant() {
@@ -324,13 +334,7 @@ pub fn split_cluster<F: Field>(
     test: &ZeroTest,
 ) -> Result<HenselLift<F>> {
     let ring = f.ring().clone();
-    let vars = Vars::new(std::iter::once(x).chain(params.iter().copied()))?;
-    let f = f.with_vars(&vars).map_err(|_| {
-        Error::invalid(format!(
-            "F contains variables other than {x} and the parameters {}; give their values first",
-            params.join(", ")
-        ))
-    })?;
+    let (vars, f) = in_main_and_params(f, x, params)?;
     let shifted = f.substitute_linear(0, &ring.one(), centre);
     let u = shifted.to_univariate(0);
     let f0 = DensePoly::new(

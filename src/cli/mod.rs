@@ -5,6 +5,7 @@
 mod expand;
 mod field_spec;
 mod hensel;
+mod hensel_series;
 mod model;
 mod perturb;
 mod roots;
@@ -13,6 +14,7 @@ mod series;
 pub use expand::{ExpandArgs, expand};
 pub use field_spec::FieldSpec;
 pub use hensel::{HenselArgs, InitialFactors, hensel_command, parse_number, split_factor_list};
+pub use hensel_series::{HenselSeriesArgs, hensel_series_command};
 pub use model::{CONSTANT_SYMBOLS, CharpolyArgs, charpoly_command, load_aircraft, model_command};
 pub use perturb::{PerturbArgs, perturb_command};
 pub use roots::{RootsArgs, roots_command};

@@ -1,3 +1,5 @@
-//! Studies built on the algorithms: the reproduction of the paper (`reproduce`).
+//! Studies built on the algorithms: the paper's Example 1 pipeline and the reproduction of
+//! the paper (`reproduce`).
 
+pub mod example1;
 pub mod reproduce;

@@ -5,17 +5,15 @@
 //! (`reproduced` — agrees to the printed digits; `differs` — does not, with the reason;
 //! `misprint` — the printed value is wrong and the item says what is right) and a note.
 
-use crate::algorithms::hensel::hensel_lift;
 use crate::algorithms::roots::roots_exact;
 use crate::algorithms::series_roots::taylor_root_newton;
-use crate::domain::{Field, Magnitude, MpfrField, RationalField, Ring, ZeroTest};
+use crate::domain::{Magnitude, MpfrField, RationalField, Ring};
 use crate::error::{Error, Result};
 use crate::model::{
     Aircraft, CONSTANT_NAMES, ConstantSet, build_model, derive_constants, model_charpoly,
     parse_assignments, substitute_values,
 };
 use crate::poly::{DensePoly, MultiPoly, parse_exact};
-use rug::Rational;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
@@ -213,46 +211,17 @@ fn section_4_1(items: &mut Vec<Item>) -> Result<()> {
 
 /// Section 4.3, (4.13)–(4.16): scaling and the cluster factor.
 fn section_4_3(items: &mut Vec<Item>) -> Result<()> {
-    let a = Aircraft::paper();
-    let m = build_model(&a, ConstantSet::Paper, false)?;
-    let c = model_charpoly(&m)?.c;
-    let fi = c.vars().require("f_plus")?;
-    let q = RationalField;
-    let c = c.substitute_linear(fi, &q.one(), &Rational::from((1, 230)));
-    let f = MpfrField::new(256);
-    let cf = c.change_field(&f)?;
-    let c6 = cf.to_univariate(0).coeff(6).constant_term();
-    let s = rug::Float::with_val(256, c6.sqrt_ref()).recip();
+    let (scaled, s) = super::example1::scaled_polynomial(256)?;
     items.push(item(
         "4.3/scale (4.13)",
         "0.19046",
         s.to_f64(),
         "s = min_j |C_(8−j)(0)|^(−1/j) = 1/√C6(0); P(X) = s⁸·C(X/s)",
     ));
-    let scaled = cf
-        .substitute_linear(0, &f.div(&f.one(), &s), &f.zero())
-        .scale(&f.pow(&s, 8));
-    let centre = f.from_rational(&Rational::from((74044, 10_000_000_000u64)));
-    let shifted = scaled.substitute_linear(0, &f.one(), &centre);
-    let cbar = shifted.trim(&ZeroTest::absolute(Magnitude::from_f64(1e-10)));
-    let f0 = DensePoly::new(
-        f,
-        cbar.to_univariate(0)
-            .coeffs()
-            .iter()
-            .map(|c| c.constant_term())
-            .collect(),
-    );
-    let x3 = DensePoly::monomial(f, f.one(), 3);
-    let (cof, _) = f0.div_rem(&x3)?;
-    let lift = hensel_lift(
-        &cbar,
-        "X",
-        &["alpha_m0", "e_plus", "f_plus"],
-        &[x3, cof],
-        4,
-        &ZeroTest::rounding(&f, 1e6),
-    )?;
+    let f = *scaled.ring();
+    let centre = super::example1::printed_centre();
+    let shifted = scaled.substitute_linear(0, &f.one(), &f.from_rational(&centre));
+    let lift = super::example1::cluster_factor(256, &centre, 1e-10, 4)?;
     let chat: &MultiPoly<MpfrField> = &lift.factors[0];
     let names = ["X", "am", "e", "f"];
     let printed: [([u32; 4], &str); 15] = [
@@ -313,6 +282,87 @@ fn section_4_3(items: &mut Vec<Item>) -> Result<()> {
     Ok(())
 }
 
+/// (4.17): the Hensel series of the cluster factor.
+fn section_4_17(items: &mut Vec<Item>) -> Result<()> {
+    use crate::algorithms::extended_hensel::hensel_series;
+    let lift = super::example1::cluster_factor(256, &super::example1::printed_centre(), 1e-10, 4)?;
+    let chat = &lift.factors[0];
+    let s = hensel_series(chat, "X", &super::example1::PARAMS, 4)?;
+    let coeff = |p: &MultiPoly<MpfrField>, e: &[u32]| p.coeff_of(e).to_f64();
+    let vertices: Vec<String> = s
+        .polygon
+        .vertices
+        .iter()
+        .map(|(i, o)| format!("({i},{o})"))
+        .collect();
+    items.push(Item {
+        id: "4.3/Newton polygon".into(),
+        paper: "(3,0)-(1,1)-(0,2)".into(),
+        ours: vertices.join("-"),
+        status: if vertices.join("-") == "(3,0)-(1,1)-(0,2)" { "reproduced" } else { "differs" }.into(),
+        note: "Newton polygon of Ĉ after u → τu; first edge slope 1/2, Newton polynomial Y(Y² − 3.173e-5·am)".into(),
+    });
+    let Some(b) = s.branches.iter().find(|b| b.sign == -1) else {
+        return Err(Error::invalid("no conjugate branch found"));
+    };
+    let t = &b.terms;
+    items.push(item(
+        "4.17/pair/sqrt(am)",
+        "-5.633e-3",
+        coeff(&t[0].numerator, &[1, 0, 0]),
+        "the branch −√am·(…) (the paper prints ±); variables √am, e, f",
+    ));
+    let labels = [
+        ([4, 0, 0], "-30.92", "am*sqrt(am)"),
+        ([2, 1, 0], "-1.397e-3", "e*sqrt(am)"),
+        ([2, 0, 1], "-0.6481", "f*sqrt(am)"),
+        ([0, 2, 0], "-1.30e-5", "e^2/sqrt(am)"),
+        ([0, 1, 1], "-5.47e-8", "e*f/sqrt(am)"),
+        ([0, 0, 2], "-2.50e-5", "f^2/sqrt(am)"),
+    ];
+    for (e, text, name) in labels {
+        let mut it = item(
+            format!("4.17/pair/{name}"),
+            text,
+            coeff(&t[2].numerator, &e),
+            "degree-3/2 term of the conjugate pair",
+        );
+        if name == "e^2/sqrt(am)" && it.status == "differs" {
+            it.note = "ours −1.29454e-5 rounds to −1.29e-5; the printed −1.30e-5 is 1.2945 rounded twice (to 1.295, then 1.30)".into();
+        }
+        items.push(it);
+    }
+    for (k, e, text, name) in [
+        (1, [0, 1, 0], "3.819e-4", "e"),
+        (1, [0, 0, 1], "-1.812e-3", "f"),
+        (3, [2, 2, 0], "-4.919e-5", "e^2"),
+        (3, [2, 1, 1], "-4.281e-2", "e*f"),
+        (3, [2, 0, 2], "0.145", "f^2"),
+    ] {
+        let mut it = item(
+            format!("4.17/\"rational root\"/{name}"),
+            text,
+            coeff(&t[k].numerator, &e),
+            "",
+        );
+        it.note = "this line is the √am-free part of the conjugate pair (shared by both), with its am terms left out — not the third root (errata 13); the number itself is reproduced".into();
+        if it.status == "reproduced" {
+            it.status = "misprint".into();
+        }
+        items.push(it);
+    }
+    if let Some(third) = s.branches.iter().find(|b| b.edge == 1) {
+        items.push(Item {
+            id: "4.17/third branch".into(),
+            paper: "(not printed)".into(),
+            ours: format!("{} am + ...", fmt_sig(coeff(&third.terms[0].numerator, &[1, 0, 0]), 5)),
+            status: "differs".into(),
+            note: "the real third root starts 1.98e-6/3.173e-5·am = 0.0624·am (the second edge of the Newton polygon); the paper does not print it (docs/hensel-series.md)".into(),
+        });
+    }
+    Ok(())
+}
+
 fn lift_defect_before_trim(shifted: &MultiPoly<MpfrField>) -> Result<Magnitude> {
     let f = *shifted.ring();
     let f0 = DensePoly::new(
@@ -336,12 +386,14 @@ pub fn reproduce_items(progress: &mut dyn FnMut(usize, usize, &str)) -> Result<V
     let mut items = Vec::new();
     progress(
         1,
-        2,
+        3,
         "section 4.1: constants, C(X, 0.001, 0, 0), roots, Taylor series",
     );
     section_4_1(&mut items)?;
-    progress(2, 2, "section 4.3: scaling (4.13), cluster factor (4.16)");
+    progress(2, 3, "section 4.3: scaling (4.13), cluster factor (4.16)");
     section_4_3(&mut items)?;
+    progress(3, 3, "section 4.3: Hensel series (4.17)");
+    section_4_17(&mut items)?;
     Ok(items)
 }
 

@@ -72,3 +72,24 @@ pub fn multi_q(
         )
     })
 }
+
+/// The built `hensel-lab` binary.
+pub fn hensel() -> assert_cmd::Command {
+    assert_cmd::Command::cargo_bin("hensel-lab").unwrap()
+}
+
+/// Runs the binary, asserts success, parses the one JSON object on stdout.
+pub fn json_of(args: &[&str]) -> serde_json::Value {
+    let out = hensel().args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
+}
+
+/// The independent SymPy reference values (tests/fixtures/aircraft_reference.json).
+pub fn fixture() -> serde_json::Value {
+    serde_json::from_str(include_str!("../fixtures/aircraft_reference.json")).unwrap()
+}
