@@ -234,3 +234,38 @@ fn cluster_factor_of_example_1() {
     // the X^0 coefficient has a total-degree-2 term ≈ 1.98e-6·alpha_m0² (misprint 12)
     assert!((chat.coeff_of(&[0, 2, 0, 0]).to_f64() - 1.98e-6).abs() < 0.005e-6);
 }
+
+/// (4.14): the terms of total degree ≤ 2 of C̄ (after the shift, the scaling and the shift to
+/// the printed centre, before any term is dropped) — all fifteen printed coefficients.
+#[test]
+fn the_small_terms_of_4_14() {
+    let (p, _) = hensel_lab::study::example1::scaled_polynomial(256).unwrap();
+    let f = *p.ring();
+    let centre = f.from_rational(&hensel_lab::study::example1::printed_centre());
+    let c = p.substitute_linear(0, &f.one(), &centre);
+    // exponents [X, alpha_m0, e_plus, f_plus]
+    for (e, text) in [
+        ([0, 0, 0, 0], 2.370e-20),
+        ([1, 0, 0, 0], -1.681e-14),
+        ([0, 0, 0, 1], -4.272e-17),
+        ([0, 0, 1, 0], 7.629e-18),
+        ([0, 1, 0, 0], 6.799e-14),
+        ([2, 0, 0, 0], -6.766e-11),
+        ([1, 0, 0, 1], 3.778e-12),
+        ([1, 0, 1, 0], -9.822e-13),
+        ([1, 1, 0, 0], -1.135e-8),
+        ([0, 0, 0, 2], 7.908e-15),
+        ([0, 0, 1, 1], -3.648e-15),
+        ([0, 0, 2, 0], 3.843e-16),
+        ([0, 1, 0, 1], 1.844e-12),
+        ([0, 1, 1, 0], 4.246e-12),
+        ([0, 2, 0, 0], 7.081e-10),
+    ] {
+        let ours = c.coeff_of(&e).to_f64();
+        // four printed digits: half a unit in the fourth
+        assert!(
+            (ours - text).abs() <= 0.5e-3 * text.abs() * 1.0001,
+            "{e:?}: ours {ours:e}, printed {text:e}"
+        );
+    }
+}

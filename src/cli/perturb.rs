@@ -115,7 +115,7 @@ pub fn perturb_command(args: &PerturbArgs<'_>) -> Result<(String, Value)> {
     let a = Matrix::new(ring, 9, 9, entries)?;
     let (low, high) = split_low_high(&a, &params)?;
     let cp = charpoly_berkowitz(&low)?;
-    let digits = ((args.prec as f64) * 0.30103) as u32;
+    let digits = ((args.prec as f64) * std::f64::consts::LOG10_2) as u32;
     let eig = roots_exact_with(&cp, &RootOptions::new(digits.clamp(15, 300)))?;
     let mut out = Vec::new();
     for r in &eig.roots {

@@ -109,7 +109,7 @@ pub fn roots_command(args: &RootsArgs) -> Result<(String, Value)> {
     } else {
         let opts = match (args.digits, args.prec) {
             (_, Some(bits)) => {
-                let d = ((bits as f64) * 0.30103 - 3.0).max(1.0) as u32;
+                let d = ((bits as f64) * std::f64::consts::LOG10_2 - 3.0).max(1.0) as u32;
                 RootOptions::new(args.digits.unwrap_or(d)).precision(bits, bits)
             }
             (Some(d), None) => RootOptions::new(d),
@@ -125,7 +125,7 @@ pub fn roots_command(args: &RootsArgs) -> Result<(String, Value)> {
         .iter()
         .map(|r| {
             let digits = r.certified_digits.clamp(0.0, 1e6);
-            let shown = (digits.ceil() as usize + 3).clamp(17, (set.precision_bits as f64 * 0.30103) as usize + 2);
+            let shown = (digits.ceil() as usize + 3).clamp(17, (set.precision_bits as f64 * std::f64::consts::LOG10_2) as usize + 2);
             json!({
                 "re": r.re.to_string_radix(10, Some(shown)),
                 "im": r.im.to_string_radix(10, Some(shown)),

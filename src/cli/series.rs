@@ -76,7 +76,9 @@ pub fn series_command(args: &SeriesArgs) -> Result<(String, Value)> {
         g.coeffs().iter().map(|c| c.constant_term()).collect(),
     );
     let bits = args.field.precision_bits().unwrap_or(256).max(64);
-    let digits = ((bits as f64) * 0.30103).floor().max(15.0) as u32;
+    let digits = ((bits as f64) * std::f64::consts::LOG10_2)
+        .floor()
+        .max(15.0) as u32;
     let set = roots_exact_complex_with(
         &g0,
         &DensePoly::zero(RationalField),

@@ -222,6 +222,45 @@ fn section_4_3(items: &mut Vec<Item>) -> Result<()> {
     let centre = super::example1::printed_centre();
     let shifted = scaled.substitute_linear(0, &f.one(), &f.from_rational(&centre));
     let lift = super::example1::cluster_factor(256, &centre, 1e-10, 4)?;
+    // (4.14): the terms of total degree ≤ 2 in (X, u) before the tiny terms are dropped
+    let printed_414: [([u32; 4], &str); 15] = [
+        ([0, 0, 0, 0], "2.370e-20"),
+        ([1, 0, 0, 0], "-1.681e-14"),
+        ([0, 0, 0, 1], "-4.272e-17"),
+        ([0, 0, 1, 0], "7.629e-18"),
+        ([0, 1, 0, 0], "6.799e-14"),
+        ([2, 0, 0, 0], "-6.766e-11"),
+        ([1, 0, 0, 1], "3.778e-12"),
+        ([1, 0, 1, 0], "-9.822e-13"),
+        ([1, 1, 0, 0], "-1.135e-8"),
+        ([0, 0, 0, 2], "7.908e-15"),
+        ([0, 0, 1, 1], "-3.648e-15"),
+        ([0, 0, 2, 0], "3.843e-16"),
+        ([0, 1, 0, 1], "1.844e-12"),
+        ([0, 1, 1, 0], "4.246e-12"),
+        ([0, 2, 0, 0], "7.081e-10"),
+    ];
+    for (e, text) in printed_414 {
+        let names = ["X", "am", "e", "f"];
+        let mono: Vec<String> = e
+            .iter()
+            .zip(names)
+            .filter(|(k, _)| **k > 0)
+            .map(|(k, n)| {
+                if *k == 1 {
+                    n.to_string()
+                } else {
+                    format!("{n}^{k}")
+                }
+            })
+            .collect();
+        let id = if mono.is_empty() {
+            "1".to_string()
+        } else {
+            mono.join("*")
+        };
+        items.push(item(format!("4.14/{id}"), text, shifted.coeff_of(&e).to_f64(), "C̄ after f → f + 1/230, X → 0.19046X, X → X + 7.4044e-6 (printed centre), before dropping tiny terms; these terms are not rounding noise (they carry many correct digits at 256 bits)"));
+    }
     let chat: &MultiPoly<MpfrField> = &lift.factors[0];
     let names = ["X", "am", "e", "f"];
     let printed: [([u32; 4], &str); 15] = [
