@@ -421,3 +421,540 @@ mod tests {
         assert!(squarefree_yun(&from_roots(&[])).unwrap().is_empty());
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// Modular GCD, Yun over Z, multivariate GCD (issue 5)
+// ---------------------------------------------------------------------------------------
+
+use crate::poly::MultiPoly;
+
+/// The GCD over Q by the modular algorithm (Brown / Collins), made monic; the same result as
+/// [`gcd_primitive_prs`] (`gcd(a, 0) = monic(a)`, `gcd(0, 0) = 0`).
+///
+/// # Algorithm
+/// Both inputs are made primitive integer polynomials `f`, `g`; `γ = gcd(lc f, lc g)`. For
+/// 62-bit primes `P` not dividing `lc(f)·lc(g)`, the monic GCD `h_P` of `f mod P` and `g mod P`
+/// is computed by Euclid over `Z/P` (u64 words, u128 products). Its degree is at least the
+/// true degree; a smaller degree than seen so far discards the earlier primes (they were
+/// unlucky), a larger one discards this prime. The images `γ·h_P` are combined by Chinese
+/// remaindering (Garner) into a polynomial with coefficients modulo `M = ∏ P` in the
+/// symmetric range. When one more prime leaves that image unchanged, its primitive part is
+/// tested by exact trial division of `f` and `g` over Z; it is returned when it divides both
+/// (then it *is* the GCD: it divides both and has the degree of every modular image, which is
+/// at least the true degree). Cost: O(deg²) word operations per prime and O(deg · deg h)
+/// big-integer operations for the test; the number of primes is about the bit size of
+/// `γ·gcd` over 62 (Mignotte's bound bounds it a priori). Reference: Geddes, Czapor, Labahn,
+/// *Algorithms for Computer Algebra*, §7.4; von zur Gathen–Gerhard, *Modern Computer Algebra*,
+/// §6.7.
+///
+/// ```
+/// use hensel_lab::algorithms::gcd::{gcd_modular, gcd_primitive_prs};
+/// use hensel_lab::domain::RationalField;
+/// use hensel_lab::poly::DensePoly;
+/// use rug::Rational;
+/// let poly = |c: &[i64]| DensePoly::new(RationalField, c.iter().map(|&k| Rational::from(k)).collect());
+/// let a = poly(&[-1, 0, 1]).mul(&poly(&[3, 7, 2])); // (x^2 - 1)(2x^2 + 7x + 3)
+/// let b = poly(&[1, 1]).mul(&poly(&[5, 0, 0, 1]));  // (x + 1)(x^3 + 5)
+/// assert_eq!(gcd_modular(&a, &b).to_string(), "x + 1");
+/// assert!(gcd_modular(&a, &b).eq_exact(&gcd_primitive_prs(&a, &b)));
+/// ```
+pub fn gcd_modular(
+    a: &DensePoly<RationalField>,
+    b: &DensePoly<RationalField>,
+) -> DensePoly<RationalField> {
+    let (f, g) = (integer_primitive(a), integer_primitive(b));
+    if f.is_empty() && g.is_empty() {
+        return DensePoly::zero(RationalField);
+    }
+    monic_from_integers(&gcd_modular_z(&f, &g))
+}
+
+/// The primitive GCD (positive leading coefficient) of two integer polynomials, low degree
+/// first; empty only when both are zero. See [`gcd_modular`].
+fn gcd_modular_z(f: &[Integer], g: &[Integer]) -> Vec<Integer> {
+    let (mut f, mut g) = (primitive(f.to_vec()), primitive(g.to_vec()));
+    if f.len() < g.len() {
+        std::mem::swap(&mut f, &mut g);
+    }
+    if g.is_empty() {
+        return f;
+    }
+    if g.len() == 1 {
+        return vec![Integer::from(1)];
+    }
+    if f == g {
+        return f;
+    }
+    let lf = f[f.len() - 1].clone();
+    let lg = g[g.len() - 1].clone();
+    let gamma = Integer::from(lf.gcd_ref(&lg));
+    let lead_product = Integer::from(&lf * &lg);
+    let mut image: Vec<Integer> = Vec::new(); // γ·gcd modulo `modulus`, symmetric range
+    let mut modulus = Integer::from(1);
+    let mut degree = usize::MAX;
+    let mut stable_candidate: Option<Vec<Integer>> = None;
+    for p in crt_primes() {
+        let pi = Integer::from(p);
+        if Integer::from(&lead_product % &pi) == 0 {
+            continue;
+        }
+        let fp: Vec<u64> = f.iter().map(|c| reduce(c, &pi)).collect();
+        let gp: Vec<u64> = g.iter().map(|c| reduce(c, &pi)).collect();
+        let Some(hp) = gcd_mod(fp, gp, p) else {
+            continue;
+        };
+        let dp = hp.len() - 1;
+        if dp == 0 {
+            return vec![Integer::from(1)];
+        }
+        if dp > degree {
+            continue; // unlucky prime
+        }
+        let gam = reduce(&gamma, &pi);
+        let scaled: Vec<u64> = hp.iter().map(|&c| mul_mod(c, gam, p)).collect();
+        if dp < degree {
+            // every earlier prime was unlucky
+            degree = dp;
+            modulus = pi;
+            image = scaled
+                .iter()
+                .map(|&c| symmetric(Integer::from(c), &modulus))
+                .collect();
+            stable_candidate = None;
+            continue;
+        }
+        let combined = crt_combine(&image, &modulus, &scaled, p);
+        modulus *= p;
+        let unchanged = combined == image;
+        image = combined;
+        if unchanged {
+            let cand = primitive(image.clone());
+            if stable_candidate.as_ref() == Some(&cand) {
+                continue; // already tested and failed; wait for more primes
+            }
+            if cand.len() == degree + 1
+                && divides_z(&cand, &f).is_some()
+                && divides_z(&cand, &g).is_some()
+            {
+                return cand;
+            }
+            stable_candidate = Some(cand);
+        }
+    }
+    // the prime supply is practically unbounded; fall back to the PRS if it ever ends
+    let fq = monic_from_integers(&f);
+    let gq = monic_from_integers(&g);
+    integer_primitive(&gcd_primitive_prs(&fq, &gq))
+}
+
+/// An endless supply of 62-bit primes (`nextprime` from a moving start), for CRT.
+fn crt_primes() -> impl Iterator<Item = u64> {
+    let mut next = Integer::from(1u64 << 62) - Integer::from(1u64 << 40);
+    std::iter::from_fn(move || {
+        next.next_prime_mut();
+        next.to_u64()
+    })
+}
+
+/// The representative of `x mod m` in `(−m/2, m/2]`.
+fn symmetric(x: Integer, m: &Integer) -> Integer {
+    let mut r = x % m;
+    if r < 0 {
+        r += m;
+    }
+    let half = Integer::from(m >> 1);
+    if r > half { r - m } else { r }
+}
+
+/// Garner's step: the polynomial `≡ image (mod m)` and `≡ residue (mod p)`, in the symmetric
+/// range modulo `m·p`.
+fn crt_combine(image: &[Integer], m: &Integer, residue: &[u64], p: u64) -> Vec<Integer> {
+    let pi = Integer::from(p);
+    let m_mod_p = reduce(m, &pi);
+    let inv = inv_mod(m_mod_p, p).unwrap_or(0);
+    let mp = Integer::from(m * &pi);
+    residue
+        .iter()
+        .enumerate()
+        .map(|(i, &r)| {
+            let h = image.get(i).cloned().unwrap_or_default();
+            let hp = reduce(&h, &pi);
+            let t = mul_mod(sub_mod(r, hp, p), inv, p);
+            symmetric(h + Integer::from(m * t), &mp)
+        })
+        .collect()
+}
+
+/// Exact division over Z: `Some(q)` with `a = q·d` (integer coefficients), else `None`.
+/// `d` must be non-zero.
+fn divides_z(d: &[Integer], a: &[Integer]) -> Option<Vec<Integer>> {
+    let dd = d.len().checked_sub(1)?;
+    if a.is_empty() {
+        return Some(Vec::new());
+    }
+    if a.len() < d.len() {
+        return None;
+    }
+    let lead = &d[dd];
+    let mut r = a.to_vec();
+    let mut q = vec![Integer::new(); a.len() - dd];
+    for k in (0..q.len()).rev() {
+        let top = &r[k + dd];
+        if *top != 0 {
+            if !top.is_divisible(lead) {
+                return None;
+            }
+            let c = Integer::from(top.div_exact_ref(lead));
+            for (j, dj) in d.iter().enumerate() {
+                r[k + j] -= Integer::from(&c * dj);
+            }
+            q[k] = c;
+        }
+    }
+    if r.iter().any(|c| *c != 0) {
+        return None;
+    }
+    Some(q)
+}
+
+fn derivative_z(f: &[Integer]) -> Vec<Integer> {
+    f.iter()
+        .enumerate()
+        .skip(1)
+        .map(|(k, c)| Integer::from(c * k as u64))
+        .collect()
+}
+
+fn sub_z(a: &[Integer], b: &[Integer]) -> Vec<Integer> {
+    let n = a.len().max(b.len());
+    let mut out: Vec<Integer> = (0..n)
+        .map(|i| {
+            let x = a.get(i).cloned().unwrap_or_default();
+            match b.get(i) {
+                Some(y) => x - y,
+                None => x,
+            }
+        })
+        .collect();
+    while out.last().is_some_and(|c| *c == 0) {
+        out.pop();
+    }
+    out
+}
+
+/// Yun's square-free decomposition over Q computed over Z with [`gcd_modular`]: the same
+/// result as [`squarefree_yun`] (monic, pairwise coprime, square-free, non-constant factors
+/// `f_i` with multiplicities `i`, `p / lc(p) = ∏ f_i^i`), usually much faster on large inputs.
+///
+/// # Algorithm
+/// First the modular test [`proves_squarefree_mod_p`]. Otherwise Yun (1976) on the primitive
+/// integer polynomial `f` of `p`: `a₀ = gcd(f, f')`, `b₁ = f/a₀`, `c₁ = f'/a₀`,
+/// `d₁ = c₁ − b₁'`, then `aᵢ = gcd(bᵢ, dᵢ)`, `bᵢ₊₁ = bᵢ/aᵢ`, `cᵢ₊₁ = dᵢ/aᵢ`,
+/// `dᵢ₊₁ = cᵢ₊₁ − bᵢ₊₁'`. Every GCD is primitive, so by Gauss's lemma every division is an
+/// exact division over Z (integer trial division, no rational arithmetic). GCDs by the
+/// modular algorithm; total cost dominated by the GCDs: O(deg²) word operations per prime.
+///
+/// # Errors
+/// [`Error::InvalidInput`] for the zero polynomial; [`Error::NotDivisible`] if an exact
+/// division fails (impossible for a correct GCD; reported rather than hidden).
+///
+/// ```
+/// use hensel_lab::algorithms::gcd::{squarefree_yun, squarefree_yun_modular};
+/// use hensel_lab::domain::RationalField;
+/// use hensel_lab::poly::DensePoly;
+/// use rug::Rational;
+/// let poly = |c: &[i64]| DensePoly::new(RationalField, c.iter().map(|&k| Rational::from(k)).collect());
+/// // 3 (x - 1)^3 (x + 2) (x^2 + 1)
+/// let p = poly(&[-1, 3, -3, 1]).mul(&poly(&[2, 1])).mul(&poly(&[1, 0, 1])).scale(&3.into());
+/// let f = squarefree_yun_modular(&p).unwrap();
+/// let g = squarefree_yun(&p).unwrap();
+/// assert_eq!(f.len(), g.len());
+/// assert!(f.iter().zip(&g).all(|(a, b)| a.1 == b.1 && a.0.eq_exact(&b.0)));
+/// ```
+pub fn squarefree_yun_modular(
+    p: &DensePoly<RationalField>,
+) -> Result<Vec<(DensePoly<RationalField>, usize)>> {
+    if p.is_zero() {
+        return Err(Error::invalid(
+            "square-free decomposition of the zero polynomial",
+        ));
+    }
+    let f = integer_primitive(p);
+    if f.len() == 1 {
+        return Ok(Vec::new());
+    }
+    if proves_squarefree_mod_p(p) {
+        return Ok(vec![(monic_from_integers(&f), 1)]);
+    }
+    let not_exact = || Error::NotDivisible("exact division in Yun's algorithm over Z".into());
+    let df = derivative_z(&f);
+    let a0 = gcd_modular_z(&f, &df);
+    let mut b = divides_z(&a0, &f).ok_or_else(not_exact)?;
+    let c = divides_z(&a0, &df).ok_or_else(not_exact)?;
+    let mut d = sub_z(&c, &derivative_z(&b));
+    let mut out = Vec::new();
+    let mut i = 1usize;
+    while b.len() > 1 {
+        let a = if d.is_empty() {
+            primitive(b.clone())
+        } else {
+            gcd_modular_z(&b, &d)
+        };
+        b = divides_z(&a, &b).ok_or_else(not_exact)?;
+        let c = divides_z(&a, &d).ok_or_else(not_exact)?;
+        d = sub_z(&c, &derivative_z(&b));
+        if a.len() > 1 {
+            out.push((monic_from_integers(&a), i));
+        }
+        i += 1;
+    }
+    Ok(out)
+}
+
+/// The GCD of two multivariate polynomials over Q, normalised so that its leading coefficient
+/// (in the graded lexicographic order of [`MultiPoly`]) is 1; `gcd(0, 0) = 0`. The result is
+/// over the union of the two variable lists.
+///
+/// # Algorithm
+/// Recursive primitive remainder sequence (Collins; Knuth TAOCP vol. 2, §4.6.1): choose a main
+/// variable `x` occurring in the inputs; split each input into its content (the GCD of its
+/// coefficients as a polynomial in `x`, computed recursively in fewer variables) and
+/// primitive part; run `a, b ← b, pp(prem_x(a, b))` on the primitive parts until `b = 0`; the
+/// GCD is `gcd(cont a, cont b) · pp(last a)`. Rational numbers are cleared to primitive
+/// integer coefficients along the way, so sizes stay those of the primitive sequence. Good for
+/// content removal and checks on moderate inputs; the cost grows quickly with the number of
+/// variables and degrees (no modular or sparse interpolation method).
+///
+/// # Errors
+/// Only if an internal exact division fails (it cannot for a correct computation; reported as
+/// [`Error::NotDivisible`]).
+///
+/// ```
+/// use hensel_lab::algorithms::gcd::gcd_multi_q;
+/// use hensel_lab::poly::parse_exact;
+/// let a = parse_exact("(x*y + 1/2)^2 * (x - y)").unwrap();
+/// let b = parse_exact("(x*y + 1/2) * (x + y^2)").unwrap();
+/// assert_eq!(gcd_multi_q(&a, &b).unwrap().to_string(), "x*y + 1/2");
+/// ```
+pub fn gcd_multi_q(
+    a: &MultiPoly<RationalField>,
+    b: &MultiPoly<RationalField>,
+) -> Result<MultiPoly<RationalField>> {
+    let vars = a.vars().union(b.vars());
+    let (a, b) = (a.with_vars(&vars)?, b.with_vars(&vars)?);
+    let g = gcd_multi_rec(&a, &b)?;
+    multi_monic(&g)
+}
+
+/// The content of `p` with respect to variable number `i` (the GCD of its coefficients as a
+/// polynomial in `x_i`), normalised to leading coefficient 1; zero for zero.
+///
+/// # Algorithm
+/// Folds [`gcd_multi_q`] over the coefficients, stopping early at a constant.
+///
+/// # Errors
+/// As [`gcd_multi_q`].
+pub fn content_multi_q(p: &MultiPoly<RationalField>, i: usize) -> Result<MultiPoly<RationalField>> {
+    let c = content_rec(p, i)?;
+    multi_monic(&c)
+}
+
+/// The primitive part of `p` with respect to variable number `i`: `p / content`, with
+/// leading coefficient 1 (zero for zero).
+///
+/// # Algorithm
+/// [`content_multi_q`], then one exact multivariate division.
+///
+/// # Errors
+/// As [`gcd_multi_q`].
+pub fn primitive_part_multi_q(
+    p: &MultiPoly<RationalField>,
+    i: usize,
+) -> Result<MultiPoly<RationalField>> {
+    if p.is_zero() {
+        return Ok(p.clone());
+    }
+    let c = content_rec(p, i)?;
+    multi_monic(&p.exact_div(&c, &ZeroTest::EXACT)?)
+}
+
+/// Divides by the leading (grlex) coefficient.
+fn multi_monic(p: &MultiPoly<RationalField>) -> Result<MultiPoly<RationalField>> {
+    match p.leading_term() {
+        None => Ok(p.clone()),
+        Some((_, c)) => {
+            let inv = Rational::from(c.recip_ref());
+            Ok(p.scale(&inv))
+        }
+    }
+}
+
+/// Clears denominators and divides by the integer content (positive leading coefficient).
+fn multi_integer_primitive(p: &MultiPoly<RationalField>) -> MultiPoly<RationalField> {
+    let Some((_, lead)) = p.leading_term() else {
+        return p.clone();
+    };
+    let mut lcm = Integer::from(1);
+    let mut g = Integer::new();
+    for c in p.coeffs() {
+        lcm.lcm_mut(c.denom());
+    }
+    for c in p.coeffs() {
+        g.gcd_mut(&Integer::from(c.numer() * Integer::from(&lcm / c.denom())));
+    }
+    if *lead < 0 {
+        g = -g;
+    }
+    let factor = Rational::from((lcm, g));
+    p.scale(&factor)
+}
+
+/// A variable that occurs in `p` (the last one), if any.
+fn occurring_var(p: &MultiPoly<RationalField>) -> Option<usize> {
+    (0..p.vars().len())
+        .rev()
+        .find(|&i| p.degree_in(i).is_some_and(|d| d > 0))
+}
+
+fn content_rec(p: &MultiPoly<RationalField>, i: usize) -> Result<MultiPoly<RationalField>> {
+    let u = p.to_univariate(i);
+    let mut g = MultiPoly::zero(RationalField, p.vars().clone());
+    for c in u.coeffs() {
+        if c.is_zero() {
+            continue;
+        }
+        g = gcd_multi_rec(&g, c)?;
+        if g.is_constant() && !g.is_zero() {
+            return Ok(MultiPoly::constant(
+                RationalField,
+                p.vars().clone(),
+                Rational::from(1),
+            ));
+        }
+    }
+    Ok(g)
+}
+
+/// The GCD up to a rational factor (inputs over the same variable list).
+fn gcd_multi_rec(
+    a: &MultiPoly<RationalField>,
+    b: &MultiPoly<RationalField>,
+) -> Result<MultiPoly<RationalField>> {
+    if a.is_zero() {
+        return Ok(multi_integer_primitive(b));
+    }
+    if b.is_zero() {
+        return Ok(multi_integer_primitive(a));
+    }
+    let one = || MultiPoly::constant(RationalField, a.vars().clone(), Rational::from(1));
+    if a.is_constant() || b.is_constant() {
+        return Ok(one());
+    }
+    let i = match (occurring_var(a), occurring_var(b)) {
+        (Some(x), Some(y)) => x.max(y),
+        (Some(x), None) | (None, Some(x)) => x,
+        (None, None) => return Ok(one()),
+    };
+    let (da, db) = (a.degree_in(i).unwrap_or(0), b.degree_in(i).unwrap_or(0));
+    if da == 0 || db == 0 {
+        // one of them is free of x_i: the GCD divides every coefficient of the other
+        let (free, other) = if da == 0 { (a, b) } else { (b, a) };
+        let c = content_rec(other, i)?;
+        return gcd_multi_rec(free, &c);
+    }
+    let ca = content_rec(a, i)?;
+    let cb = content_rec(b, i)?;
+    let exact = ZeroTest::EXACT;
+    let mut f = multi_integer_primitive(&a.exact_div(&ca, &exact)?);
+    let mut g = multi_integer_primitive(&b.exact_div(&cb, &exact)?);
+    if f.degree_in(i) < g.degree_in(i) {
+        std::mem::swap(&mut f, &mut g);
+    }
+    while !g.is_zero() {
+        if g.degree_in(i).unwrap_or(0) == 0 {
+            f = one();
+            break;
+        }
+        let (_, r) = f.pseudo_div_rem_in(i, &g)?;
+        let r = if r.is_zero() {
+            r
+        } else {
+            let cr = content_rec(&r, i)?;
+            multi_integer_primitive(&r.exact_div(&cr, &exact)?)
+        };
+        f = g;
+        g = r;
+    }
+    let c = gcd_multi_rec(&ca, &cb)?;
+    Ok(multi_integer_primitive(&c.mul(&f)))
+}
+
+#[cfg(test)]
+mod modular_tests {
+    use super::*;
+    use crate::poly::parse_exact;
+    use rug::ops::Pow;
+
+    fn poly(c: &[i64]) -> DensePoly<RationalField> {
+        DensePoly::new(
+            RationalField,
+            c.iter().map(|&k| Rational::from(k)).collect(),
+        )
+    }
+
+    #[test]
+    fn modular_gcd_matches_prs() {
+        let big = Integer::from(10).pow(40u32);
+        let lin = DensePoly::new(
+            RationalField,
+            vec![Rational::from(big.clone() + 7u32), Rational::from(3)],
+        );
+        let a = lin.pow(3).mul(&poly(&[1, 2, 3]));
+        let b = lin.pow(2).mul(&poly(&[5, 0, 0, 11]));
+        assert!(gcd_modular(&a, &b).eq_exact(&gcd_primitive_prs(&a, &b)));
+        assert!(gcd_modular(&a, &DensePoly::zero(RationalField)).eq_exact(&a.monic().unwrap()));
+        assert!(
+            gcd_modular(
+                &DensePoly::zero(RationalField),
+                &DensePoly::zero(RationalField)
+            )
+            .is_zero()
+        );
+        assert_eq!(
+            gcd_modular(&poly(&[1, 1]), &poly(&[2, 1])).degree(),
+            Some(0)
+        );
+    }
+
+    #[test]
+    fn yun_over_z_matches_yun_over_q() {
+        let p = poly(&[-1, 1])
+            .pow(4)
+            .mul(&poly(&[2, 0, 1]).pow(2))
+            .mul(&poly(&[3, 5]))
+            .scale(&Rational::from((7, 3)));
+        let a = squarefree_yun_modular(&p).unwrap();
+        let b = squarefree_yun(&p).unwrap();
+        assert_eq!(a.len(), b.len());
+        for (x, y) in a.iter().zip(&b) {
+            assert_eq!(x.1, y.1);
+            assert!(x.0.eq_exact(&y.0));
+        }
+    }
+
+    #[test]
+    fn multivariate_gcd_and_content() {
+        let a = parse_exact("(x^2*y - 3*z)*(y + z)^2*(2*x + 1)").unwrap();
+        let b = parse_exact("(x^2*y - 3*z)*(y + z)*(x - z^3)").unwrap();
+        let g = gcd_multi_q(&a, &b).unwrap();
+        let want = multi_monic(&parse_exact("(x^2*y - 3*z)*(y + z)").unwrap()).unwrap();
+        assert!(g.eq_exact(&want), "{g}");
+        let p = parse_exact("(y^2 + 1)*x^2 + (y^2 + 1)*(y - 2)*x").unwrap();
+        let vx = p.vars().index_of("x").unwrap();
+        assert_eq!(content_multi_q(&p, vx).unwrap().to_string(), "y^2 + 1");
+        assert_eq!(
+            primitive_part_multi_q(&p, vx).unwrap().to_string(),
+            "x^2 + x*y - 2*x"
+        );
+    }
+}

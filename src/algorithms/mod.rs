@@ -1,6 +1,7 @@
 //! Algorithms over the generic domains: greatest common divisors, certified univariate roots,
 //! Taylor series roots.
 
+pub mod approx_gcd;
 pub mod collisions;
 pub mod extended_hensel;
 pub mod gcd;
@@ -9,3 +10,4 @@ pub mod perturbation;
 pub mod resultant;
 pub mod roots;
 pub mod series_roots;
+pub mod sqf;
