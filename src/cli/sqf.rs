@@ -1,0 +1,636 @@
+//! `hensel-lab sqf` and `hensel-lab gcd`: exact and approximate square-free decomposition and
+//! GCDs of univariate polynomials (and exact multivariate GCDs).
+//!
+//! * `sqf (EXPR | --file F) [--json]` — exact square-free decomposition over Q:
+//!   `{"var", "degree", "leading", "factors": [{"multiplicity", "poly"}]}`.
+//! * `sqf --approx [--tol T] [--prec BITS] [--no-scale] [--weights W] ... [--json]` — the
+//!   tolerance ladder of [`crate::algorithms::sqf::approx_squarefree`]:
+//!   `{"structures": [{"multiplicities", "centres", "cofactor", "tolerance_remainder",
+//!   "backward_error", ...}], "scale", ...}`, most multiple first. Without `--prec` the
+//!   computation runs over Q (exact arithmetic, the tolerance deciding); with `--prec` in
+//!   MPFR at that precision.
+//! * `gcd A B [--tol T] [--prec BITS] [--json]` — without `--tol` the exact GCD over Q (any
+//!   number of variables); with `--tol` the approximate GCD of univariate inputs.
+//!
+//! Numbers that may exceed the f64 range are JSON strings.
+
+use crate::algorithms::approx_gcd::{ApproxGcd, ApproxGcdOptions, Weights, approx_gcd};
+use crate::algorithms::gcd::{gcd_modular, gcd_multi_q, squarefree_yun_modular};
+use crate::algorithms::sqf::{ApproxSqf, Centre, SqfOptions, SqfStructure, approx_squarefree};
+use crate::domain::{Magnitude, MpfrField, RationalField, RealField, Ring, ZeroTest};
+use crate::error::{Error, Result};
+use crate::poly::{DensePoly, MultiPoly, parse_exact};
+use rug::{Float, Rational};
+use serde_json::{Value, json};
+
+/// Arguments of `sqf`.
+#[derive(Clone, Debug)]
+pub struct SqfArgs {
+    /// The polynomial, exact (other variables already given values).
+    pub poly: MultiPoly<RationalField>,
+    /// The variable (default: the only one).
+    pub var: Option<String>,
+    /// Approximate decomposition (the tolerance ladder) instead of the exact one.
+    pub approx: bool,
+    /// The tolerance, e.g. `1e-3` (default 1e-3; only with `approx`).
+    pub tol: Option<String>,
+    /// MPFR precision in bits (default: exact arithmetic over Q; only with `approx`).
+    pub prec: Option<u32>,
+    /// Do not apply the (4.13) scaling (only with `approx`).
+    pub no_scale: bool,
+    /// `normwise`, `hybrid` (default) or `coefficientwise` (only with `approx`).
+    pub weights: Option<String>,
+}
+
+/// Arguments of `gcd`.
+#[derive(Clone, Debug)]
+pub struct GcdArgs {
+    /// The first polynomial (text).
+    pub a: String,
+    /// The second polynomial (text).
+    pub b: String,
+    /// The variable of the approximate GCD (default: the only one).
+    pub var: Option<String>,
+    /// The tolerance: approximate GCD when given.
+    pub tol: Option<String>,
+    /// MPFR precision in bits for the approximate GCD (default: exact arithmetic over Q).
+    pub prec: Option<u32>,
+    /// `normwise` (default), `hybrid` or `coefficientwise`.
+    pub weights: Option<String>,
+}
+
+/// Parses a tolerance: a positive number such as `1e-10` or `1/1000` (any exponent).
+///
+/// # Errors
+/// [`Error::InvalidInput`] for text that is not a positive number.
+///
+/// ```
+/// use hensel_lab::cli::parse_tolerance;
+/// assert!((parse_tolerance("1e-400").unwrap().log10() + 400.0).abs() < 1e-9);
+/// assert!(parse_tolerance("-1").is_err() && parse_tolerance("x").is_err());
+/// ```
+pub fn parse_tolerance(text: &str) -> Result<Magnitude> {
+    let p = parse_exact(text)
+        .map_err(|e| Error::invalid(format!("--tol: '{text}' is not a number ({e})")))?;
+    if !p.is_constant() {
+        return Err(Error::invalid(format!("--tol: '{text}' is not a number")));
+    }
+    let q = p.constant_term();
+    if q <= 0 {
+        return Err(Error::invalid(format!("--tol: '{text}' must be positive")));
+    }
+    Ok(Magnitude::from_rational(&q))
+}
+
+/// Parses `--weights`.
+///
+/// # Errors
+/// [`Error::InvalidInput`] for an unknown name.
+pub fn parse_weights(text: &str) -> Result<Weights> {
+    match text {
+        "normwise" => Ok(Weights::Normwise),
+        "hybrid" | "zeng" => Ok(Weights::Hybrid),
+        "coefficientwise" | "relative" => Ok(Weights::Coefficientwise),
+        _ => Err(Error::invalid(format!(
+            "--weights: '{text}' (expected normwise, hybrid or coefficientwise)"
+        ))),
+    }
+}
+
+fn weights_name(w: Weights) -> &'static str {
+    match w {
+        Weights::Normwise => "normwise",
+        Weights::Hybrid => "hybrid",
+        Weights::Coefficientwise => "coefficientwise",
+    }
+}
+
+/// The univariate polynomial of `p` in `var` (the only variable when `var` is `None`).
+fn univariate(
+    p: &MultiPoly<RationalField>,
+    var: Option<&str>,
+) -> Result<(DensePoly<RationalField>, String)> {
+    let used: Vec<&String> = p
+        .vars()
+        .names()
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| p.degree_in(*k).is_some_and(|d| d > 0))
+        .map(|(_, n)| n)
+        .collect();
+    let v = match var {
+        Some(v) => v.to_string(),
+        None => match used.as_slice() {
+            [one] => (*one).clone(),
+            [] => p
+                .vars()
+                .names()
+                .first()
+                .cloned()
+                .unwrap_or_else(|| "x".into()),
+            many => {
+                return Err(Error::invalid(format!(
+                    "the polynomial has several variables ({}); say which with --var",
+                    many.iter()
+                        .map(|s| s.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )));
+            }
+        },
+    };
+    if let Some(other) = used.iter().find(|n| ***n != v) {
+        return Err(Error::invalid(format!(
+            "the polynomial contains '{other}' besides the variable '{v}' (give it a value)"
+        )));
+    }
+    let Some(i) = p.vars().index_of(&v) else {
+        // a constant
+        return Ok((DensePoly::constant(RationalField, p.constant_term()), v));
+    };
+    let u = p.to_univariate(i);
+    Ok((
+        DensePoly::new(
+            RationalField,
+            u.coeffs().iter().map(|c| c.constant_term()).collect(),
+        ),
+        v,
+    ))
+}
+
+/// Runs `sqf`: the exact square-free decomposition, or the approximate tolerance ladder with
+/// `approx`. Returns the text and the JSON object.
+///
+/// ```
+/// use hensel_lab::cli::{SqfArgs, sqf_command};
+/// use hensel_lab::poly::parse_exact;
+/// let args = SqfArgs {
+///     poly: parse_exact("3*(x - 1)^3*(x + 2)").unwrap(),
+///     var: None, approx: false, tol: None, prec: None, no_scale: false, weights: None,
+/// };
+/// let (_, json) = sqf_command(&args).unwrap();
+/// assert_eq!(json["factors"][0]["multiplicity"], 1);
+/// assert_eq!(json["factors"][0]["poly"], "x + 2");
+/// assert_eq!(json["factors"][1]["multiplicity"], 3);
+/// assert_eq!(json["leading"], "3");
+/// ```
+///
+/// # Errors
+/// [`Error::InvalidInput`] for several variables without `--var`, the zero polynomial, a
+/// bad tolerance, precision or weight name, options of `--approx` without it, or a degree
+/// below 2 with `--approx`.
+pub fn sqf_command(args: &SqfArgs) -> Result<(String, Value)> {
+    let (p, var) = univariate(&args.poly, args.var.as_deref())?;
+    if p.is_zero() {
+        return Err(Error::invalid(
+            "the zero polynomial has no square-free decomposition",
+        ));
+    }
+    if !args.approx {
+        if args.tol.is_some() || args.prec.is_some() || args.no_scale || args.weights.is_some() {
+            return Err(Error::invalid(
+                "--tol, --prec, --no-scale and --weights need --approx",
+            ));
+        }
+        return exact_sqf(&p, &var);
+    }
+    let tol = match &args.tol {
+        Some(t) => parse_tolerance(t)?,
+        None => Magnitude::from_f64(1e-3),
+    };
+    let weights = match &args.weights {
+        Some(w) => parse_weights(w)?,
+        None => Weights::Hybrid,
+    };
+    let opts = SqfOptions::new(1e-3)
+        .with_tolerance(tol)
+        .with_scale(!args.no_scale)
+        .with_weights(weights);
+    match args.prec {
+        None => {
+            let ladder = approx_squarefree(&p, &opts)?;
+            Ok(ladder_output(&ladder, &var, "q", 128))
+        }
+        Some(bits) => {
+            let field = MpfrField::try_new(bits)?;
+            let pf = p.change_field(&field)?;
+            let ladder = approx_squarefree(&pf, &opts)?;
+            Ok(ladder_output(&ladder, &var, &format!("mpfr:{bits}"), bits))
+        }
+    }
+}
+
+fn exact_sqf(p: &DensePoly<RationalField>, var: &str) -> Result<(String, Value)> {
+    let factors = squarefree_yun_modular(p)?;
+    let lead = p.leading();
+    let list: Vec<Value> = factors
+        .iter()
+        .map(|(f, m)| json!({"multiplicity": m, "poly": f.display(var).to_string()}))
+        .collect();
+    let mut text = String::new();
+    let lead_s = RationalField.to_string(&lead);
+    let mut parts = Vec::new();
+    if lead != 1 || factors.is_empty() {
+        parts.push(lead_s.clone());
+    }
+    for (f, m) in &factors {
+        let s = f.display(var).to_string();
+        let base = if f.coeffs().len() > 2 || f.coeff(0) != 0 {
+            format!("({s})")
+        } else {
+            s
+        };
+        parts.push(if *m == 1 { base } else { format!("{base}^{m}") });
+    }
+    text += &parts.join(" * ");
+    let value = json!({
+        "var": var,
+        "degree": p.degree().unwrap_or(0),
+        "leading": lead_s,
+        "exact": true,
+        "method": "Yun's algorithm over Z with modular GCDs",
+        "factors": list,
+    });
+    Ok((text, value))
+}
+
+/// A decimal string of `x` with `digits` significant digits.
+fn num<F: RealField>(field: &F, x: &F::Element, bits: u32) -> String {
+    match field.to_rational(x) {
+        Ok(q) => decimal(&q, bits),
+        Err(_) => field.to_string(x),
+    }
+}
+
+fn decimal(q: &Rational, bits: u32) -> String {
+    if *q == 0 {
+        return "0".into();
+    }
+    let digits = ((bits as f64) * std::f64::consts::LOG10_2).ceil() as usize + 1;
+    let f = Float::with_val(bits.max(53) + 8, q);
+    let s = f.to_string_radix(10, Some(digits.clamp(3, 2000)));
+    tidy(&s)
+}
+
+/// `1.2340000e-5` → `1.234e-5`.
+fn tidy(s: &str) -> String {
+    let (mant, exp) = match s.find(['e', 'E']) {
+        Some(i) => (&s[..i], Some(&s[i + 1..])),
+        None => (s, None),
+    };
+    let mant = if mant.contains('.') {
+        let t = mant.trim_end_matches('0');
+        t.strip_suffix('.').map_or(t.to_string(), |x| x.to_string())
+    } else {
+        mant.to_string()
+    };
+    match exp {
+        Some(e) => {
+            let v: i64 = e.trim_start_matches('+').parse().unwrap_or(0);
+            if v == 0 { mant } else { format!("{mant}e{v}") }
+        }
+        None => mant,
+    }
+}
+
+fn centre_string<F: RealField>(field: &F, c: &Centre<F>, bits: u32) -> String {
+    if field.is_zero(&c.im) {
+        num(field, &c.re, bits)
+    } else if field.sign(&c.im) < 0 {
+        format!(
+            "{} - {}*I",
+            num(field, &c.re, bits),
+            num(field, &field.neg(&c.im), bits)
+        )
+    } else {
+        format!(
+            "{} + {}*I",
+            num(field, &c.re, bits),
+            num(field, &c.im, bits)
+        )
+    }
+}
+
+/// A polynomial with decimal coefficients at `bits` bits.
+fn poly_string<F: RealField>(p: &DensePoly<F>, var: &str, bits: u32) -> String {
+    let field = p.ring();
+    let r = MpfrField::new(bits.max(53));
+    let q = DensePoly::new(
+        r,
+        p.coeffs()
+            .iter()
+            .map(|c| {
+                field
+                    .to_rational(c)
+                    .map(|x| r.from_rational(&x))
+                    .unwrap_or_else(|_| r.zero())
+            })
+            .collect(),
+    );
+    tidy_poly(&q.display(var).to_string())
+}
+
+/// Strips the trailing zeros MPFR printing leaves in a polynomial's coefficients.
+fn tidy_poly(s: &str) -> String {
+    s.split(' ')
+        .map(|tok| {
+            let (coef, rest) = match tok.find('*') {
+                Some(i) => (&tok[..i], &tok[i..]),
+                None => (tok, ""),
+            };
+            if coef.chars().next().is_some_and(|c| c.is_ascii_digit()) && coef.contains('.') {
+                format!("{}{rest}", tidy(coef))
+            } else {
+                tok.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn structure_json<F: RealField>(s: &SqfStructure<F>, var: &str, bits: u32) -> Value {
+    let field = s.cofactor.ring();
+    let centres = |v: &[Centre<F>]| -> Vec<String> {
+        v.iter().map(|c| centre_string(field, c, bits)).collect()
+    };
+    let factors = |v: &[(DensePoly<F>, usize)], name: &str| -> Vec<Value> {
+        v.iter()
+            .map(|(f, j)| json!({"multiplicity": j, "poly": poly_string(f, name, bits)}))
+            .collect()
+    };
+    json!({
+        "multiplicities": s.multiplicities,
+        "structure": s.structure,
+        "centres": centres(&s.centres),
+        "centres_scaled": centres(&s.centres_scaled),
+        "cofactor": poly_string(&s.cofactor, var, bits),
+        "cofactor_scaled": poly_string(&s.cofactor_scaled, "X", bits),
+        "tolerance_remainder": s.tolerance_remainder.to_string(),
+        "from_paper_method": s.from_paper_method,
+        "backward_error": s.backward_error.to_string(),
+        "paper_backward_error": s.paper_backward_error.map(|b| b.to_string()),
+        "refined_centres": centres(&s.refined_centres),
+        "factors": factors(&s.factors, var),
+        "condition": s.condition.to_string(),
+        "iterations": s.iterations,
+    })
+}
+
+fn ladder_output<F: RealField>(
+    ladder: &ApproxSqf<F>,
+    var: &str,
+    field_name: &str,
+    bits: u32,
+) -> (String, Value) {
+    let field = ladder.working.ring();
+    let structures: Vec<Value> = ladder
+        .structures
+        .iter()
+        .map(|s| structure_json(s, var, bits))
+        .collect();
+    let scale = num(field, &ladder.scale, bits);
+    let value = json!({
+        "var": var,
+        "field": field_name,
+        "precision_bits": ladder.precision_bits,
+        "degree": ladder.working.degree().unwrap_or(0),
+        "scaled": ladder.scaled,
+        "scale": scale,
+        "scale_convention": "P(X) = s^n C(X/s), C = p/lc(p), X = s*x",
+        "leading": num(field, &ladder.leading, bits),
+        "working": poly_string(&ladder.working, "X", bits),
+        "tolerance": ladder.tolerance.to_string(),
+        "weights": weights_name(ladder.weights),
+        "norm": ladder.weights.name(),
+        "rounding_floor": ladder.rounding_floor.to_string(),
+        "candidates": ladder.candidates,
+        "structures": structures,
+    });
+    let mut text = format!(
+        "approximate square-free decompositions of a degree-{} polynomial in {var} ({field_name}), tolerance {}, {} weights{}\n",
+        ladder.working.degree().unwrap_or(0),
+        ladder.tolerance,
+        weights_name(ladder.weights),
+        if ladder.scaled {
+            format!(", scaled by (4.13): X = {scale}*{var}")
+        } else {
+            String::new()
+        }
+    );
+    if ladder.structures.is_empty() {
+        text += "  no multiple roots within the tolerance\n";
+    }
+    for (s, v) in ladder.structures.iter().zip(&structures) {
+        let cl: Vec<String> = s
+            .multiplicities
+            .iter()
+            .zip(v["centres_scaled"].as_array().into_iter().flatten())
+            .map(|(m, c)| format!("(X - ({}))^{m}", c.as_str().unwrap_or("")))
+            .collect();
+        text += &format!(
+            "  {} * ({})\n    tolerance (paper, ||R||inf) {}, backward error {}{}, condition {}\n    refined centres ({var}): {}\n",
+            cl.join(" * "),
+            v["cofactor_scaled"].as_str().unwrap_or(""),
+            s.tolerance_remainder,
+            s.backward_error,
+            s.paper_backward_error
+                .map(|b| format!(" (from the paper's decomposition {b})"))
+                .unwrap_or_default(),
+            s.condition,
+            v["refined_centres"]
+                .as_array()
+                .map(|a| a
+                    .iter()
+                    .map(|c| c.as_str().unwrap_or("").to_string())
+                    .collect::<Vec<_>>()
+                    .join(", "))
+                .unwrap_or_default(),
+        );
+    }
+    (text.trim_end().to_string(), value)
+}
+
+/// Runs `gcd`: exact (any number of variables) without `--tol`, approximate with it.
+///
+/// ```
+/// use hensel_lab::cli::{GcdArgs, gcd_command};
+/// let args = GcdArgs {
+///     a: "(x - 1)^2*(x + 3)".into(), b: "(x - 1)*(x + 5)".into(),
+///     var: None, tol: None, prec: None, weights: None,
+/// };
+/// let (text, json) = gcd_command(&args).unwrap();
+/// assert_eq!(text, "x - 1");
+/// assert_eq!(json["exact"], true);
+/// ```
+///
+/// # Errors
+/// Parse errors; [`Error::InvalidInput`] for a bad tolerance, precision or weight name,
+/// several variables with `--tol`, or two zero inputs with `--tol`.
+pub fn gcd_command(args: &GcdArgs) -> Result<(String, Value)> {
+    let a = parse_exact(&args.a)?;
+    let b = parse_exact(&args.b)?;
+    let Some(tol) = &args.tol else {
+        if args.prec.is_some() || args.weights.is_some() {
+            return Err(Error::invalid("--prec and --weights need --tol"));
+        }
+        return exact_gcd(&a, &b);
+    };
+    let tol = parse_tolerance(tol)?;
+    let weights = match &args.weights {
+        Some(w) => parse_weights(w)?,
+        None => Weights::Normwise,
+    };
+    let var = match &args.var {
+        Some(v) => v.clone(),
+        None => {
+            let all = a.vars().union(b.vars());
+            let used: Vec<String> = all
+                .names()
+                .iter()
+                .filter(|n| {
+                    let da = a.vars().index_of(n).and_then(|i| a.degree_in(i));
+                    let db = b.vars().index_of(n).and_then(|i| b.degree_in(i));
+                    da.is_some_and(|d| d > 0) || db.is_some_and(|d| d > 0)
+                })
+                .cloned()
+                .collect();
+            match used.as_slice() {
+                [one] => one.clone(),
+                [] => "x".into(),
+                _ => {
+                    return Err(Error::invalid(format!(
+                        "the approximate GCD is univariate; the inputs use {} (say which with --var)",
+                        used.join(", ")
+                    )));
+                }
+            }
+        }
+    };
+    let (pa, _) = univariate(&a, Some(&var))?;
+    let (pb, _) = univariate(&b, Some(&var))?;
+    let opts = ApproxGcdOptions::new(1e-10)
+        .with_tolerance(tol)
+        .with_weights(weights);
+    match args.prec {
+        None => {
+            let r = approx_gcd(&pa, &pb, &opts)?;
+            Ok(gcd_output(&r, &var, "q", 128, weights))
+        }
+        Some(bits) => {
+            let field = MpfrField::try_new(bits)?;
+            let r = approx_gcd(&pa.change_field(&field)?, &pb.change_field(&field)?, &opts)?;
+            Ok(gcd_output(&r, &var, &format!("mpfr:{bits}"), bits, weights))
+        }
+    }
+}
+
+fn exact_gcd(
+    a: &MultiPoly<RationalField>,
+    b: &MultiPoly<RationalField>,
+) -> Result<(String, Value)> {
+    let vars = a.vars().union(b.vars());
+    let (a, b) = (a.with_vars(&vars)?, b.with_vars(&vars)?);
+    let occurring: Vec<usize> = (0..vars.len())
+        .filter(|&i| a.degree_in(i).is_some_and(|d| d > 0) || b.degree_in(i).is_some_and(|d| d > 0))
+        .collect();
+    let (g, method) = if occurring.len() <= 1 {
+        // univariate: the modular algorithm
+        let i = occurring.first().copied();
+        let dense = |p: &MultiPoly<RationalField>| match i {
+            Some(i) => DensePoly::new(
+                RationalField,
+                p.to_univariate(i)
+                    .coeffs()
+                    .iter()
+                    .map(|c| c.constant_term())
+                    .collect(),
+            ),
+            None => DensePoly::constant(RationalField, p.constant_term()),
+        };
+        let g = gcd_modular(&dense(&a), &dense(&b));
+        let mut terms = Vec::new();
+        for (k, c) in g.coeffs().iter().enumerate() {
+            let mut e = vec![0u32; vars.len()];
+            if let Some(i) = i {
+                e[i] = k as u32;
+            }
+            terms.push((e, c.clone()));
+        }
+        (
+            MultiPoly::from_terms(RationalField, vars.clone(), terms),
+            "modular GCD (CRT over 62-bit primes, trial division)",
+        )
+    } else {
+        (
+            gcd_multi_q(&a, &b)?,
+            "recursive primitive remainder sequence",
+        )
+    };
+    let text = g.to_string();
+    let exact = ZeroTest::EXACT;
+    let (ca, cb) = if g.is_zero() {
+        (a.clone(), b.clone())
+    } else {
+        (a.exact_div(&g, &exact)?, b.exact_div(&g, &exact)?)
+    };
+    let degree = g.total_degree().unwrap_or(0);
+    let value = json!({
+        "exact": true,
+        "gcd": text,
+        "total_degree": degree,
+        "cofactors": [ca.to_string(), cb.to_string()],
+        "normalisation": "leading coefficient (graded lexicographic order) 1",
+        "method": method,
+    });
+    Ok((text, value))
+}
+
+fn gcd_output<F: RealField>(
+    r: &ApproxGcd<F>,
+    var: &str,
+    field_name: &str,
+    bits: u32,
+    weights: Weights,
+) -> (String, Value) {
+    let attempts: Vec<Value> = r
+        .attempts
+        .iter()
+        .map(|a| {
+            json!({
+                "degree": a.degree,
+                "sigma": a.sigma.to_string(),
+                "backward_error": a.backward_error.map(|b| b.to_string()),
+            })
+        })
+        .collect();
+    let gcd = poly_string(&r.gcd, var, bits);
+    let value = json!({
+        "exact": false,
+        "field": field_name,
+        "precision_bits": r.precision_bits,
+        "gcd": gcd,
+        "degree": r.degree,
+        "cofactors": [poly_string(&r.cofactors.0, var, bits), poly_string(&r.cofactors.1, var, bits)],
+        "perturbed": [poly_string(&r.perturbed.0, var, bits), poly_string(&r.perturbed.1, var, bits)],
+        "backward_error": r.backward_error.to_string(),
+        "backward_errors": [r.backward_errors.0.to_string(), r.backward_errors.1.to_string()],
+        "condition": r.condition.to_string(),
+        "tolerance": r.tolerance.to_string(),
+        "rounding_floor": r.rounding_floor.to_string(),
+        "weights": weights_name(weights),
+        "norm": weights.name(),
+        "attempts": attempts,
+        "iterations": r.iterations,
+    });
+    let text = format!(
+        "{gcd}\n  degree {}, backward error {} (A: {}, B: {}), condition {}, tolerance {} ({})",
+        r.degree,
+        r.backward_error,
+        r.backward_errors.0,
+        r.backward_errors.1,
+        r.condition,
+        r.tolerance,
+        weights.name()
+    );
+    (text, value)
+}
