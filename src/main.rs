@@ -220,6 +220,62 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Square-free decomposition: exact (Yun over Q), or with --approx the approximate
+    /// multiplicity structures (tolerance ladder) with the paper's remainder tolerance and a
+    /// backward error each.
+    Sqf {
+        #[command(flatten)]
+        source: PolySource,
+        /// The variable (default: the only one).
+        #[arg(long)]
+        var: Option<String>,
+        /// Values of other variables, e.g. alpha_m0=0,e_plus=0,f_plus=1/230.
+        #[arg(long, value_name = "NAME=VALUE,...")]
+        at: Option<String>,
+        /// Approximate decomposition instead of the exact one.
+        #[arg(long)]
+        approx: bool,
+        /// Tolerance of the approximate decomposition (e.g. 1e-3).
+        #[arg(long, requires = "approx")]
+        tol: Option<String>,
+        /// MPFR precision in bits (default: exact arithmetic over Q).
+        #[arg(long, requires = "approx")]
+        prec: Option<u32>,
+        /// Do not apply the (4.13) scaling first.
+        #[arg(long, requires = "approx")]
+        no_scale: bool,
+        /// Backward-error weights: normwise, hybrid (default) or coefficientwise.
+        #[arg(long, requires = "approx")]
+        weights: Option<String>,
+        /// Constant set for --aircraft (paper or derived).
+        #[arg(long, value_parser = parse_constant_set)]
+        constants: Option<ConstantSet>,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Greatest common divisor: exact over Q, or approximate with --tol.
+    Gcd {
+        /// The first polynomial.
+        a: String,
+        /// The second polynomial.
+        b: String,
+        /// The variable (default: the only one).
+        #[arg(long)]
+        var: Option<String>,
+        /// Tolerance: compute the approximate GCD.
+        #[arg(long)]
+        tol: Option<String>,
+        /// MPFR precision in bits for the approximate GCD (default: exact arithmetic).
+        #[arg(long)]
+        prec: Option<u32>,
+        /// Weights: normwise (default), hybrid or coefficientwise.
+        #[arg(long)]
+        weights: Option<String>,
+        /// Print one JSON object instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Certified roots of a univariate polynomial: a disc for every root (or cluster) that
     /// provably contains it, with the number of correct digits.
     Roots {
@@ -494,6 +550,55 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
                 order,
                 prec,
                 vectors,
+            })?;
+            Ok((out, value, json))
+        }
+        Command::Sqf {
+            source,
+            var,
+            at,
+            approx,
+            tol,
+            prec,
+            no_scale,
+            weights,
+            constants,
+            json,
+        } => {
+            let poly = load_poly(&source, constants)?;
+            let at = at
+                .as_deref()
+                .map(parse_assignments)
+                .transpose()?
+                .unwrap_or_default();
+            let poly = substitute_values(&poly, &at)?;
+            let (out, value) = cli::sqf_command(&cli::SqfArgs {
+                poly,
+                var,
+                approx,
+                tol,
+                prec,
+                no_scale,
+                weights,
+            })?;
+            Ok((out, value, json))
+        }
+        Command::Gcd {
+            a,
+            b,
+            var,
+            tol,
+            prec,
+            weights,
+            json,
+        } => {
+            let (out, value) = cli::gcd_command(&cli::GcdArgs {
+                a,
+                b,
+                var,
+                tol,
+                prec,
+                weights,
             })?;
             Ok((out, value, json))
         }

@@ -10,6 +10,7 @@ mod model;
 mod perturb;
 mod roots;
 mod series;
+mod sqf;
 
 pub use expand::{ExpandArgs, expand};
 pub use field_spec::FieldSpec;
@@ -19,6 +20,7 @@ pub use model::{CONSTANT_SYMBOLS, CharpolyArgs, charpoly_command, load_aircraft,
 pub use perturb::{PerturbArgs, perturb_command};
 pub use roots::{RootsArgs, roots_command};
 pub use series::{SeriesArgs, parse_root_value, series_command};
+pub use sqf::{GcdArgs, SqfArgs, gcd_command, parse_tolerance, parse_weights, sqf_command};
 
 use crate::error::{Error, Result};
 use std::path::Path;

@@ -321,6 +321,67 @@ fn section_4_3(items: &mut Vec<Item>) -> Result<()> {
     Ok(())
 }
 
+/// Section 4.3: the three approximate square-free decompositions of C(X, 0, 0, 1/230).
+fn section_4_3_sqf(items: &mut Vec<Item>) -> Result<()> {
+    use crate::algorithms::sqf::{paper_decompositions, scale_4_13};
+    let m = build_model(&Aircraft::paper(), ConstantSet::Paper, false)?;
+    let c = model_charpoly(&m)?.c;
+    let u = substitute_values(&c, &parse_assignments("alpha_m0=0,e_plus=0,f_plus=1/230")?)?
+        .to_univariate(0);
+    let f = MpfrField::new(256);
+    let p = DensePoly::new(
+        f,
+        (0..=8)
+            .map(|k| f.from_rational(&u.coeff(k).constant_term()))
+            .collect(),
+    );
+    let (scaled, _) = scale_4_13(&p, 256)?;
+    let decs = paper_decompositions(&scaled)?;
+    let printed: [(usize, &str, &str, &[(usize, &str)]); 3] = [
+        (
+            4,
+            "-0.0003703",
+            "4.46e-6",
+            &[(3, "0.33099"), (2, "0.9995"), (1, "0.1532"), (0, "0.2396")],
+        ),
+        (
+            3,
+            "7.4044e-6",
+            "6.77e-11",
+            &[(4, "0.3325"), (2, "0.1547"), (1, "0.2398"), (0, "0.000356")],
+        ),
+        (
+            2,
+            "9.4747e-6",
+            "1.25e-14",
+            &[
+                (5, "0.3325"),
+                (2, "0.2398"),
+                (1, "0.000355"),
+                (0, "-1.226e-9"),
+            ],
+        ),
+    ];
+    for (k, centre, tol, cof) in printed {
+        let Some(d) = decs.iter().find(|d| d.multiplicity == k) else {
+            return Err(Error::invalid(format!(
+                "no decomposition of multiplicity {k}"
+            )));
+        };
+        items.push(item(format!("4.3/sqf k={k}/centre"), centre, d.centre.to_f64(), "mean of the roots of the monic remainder of degree k−1 in the Euclidean sequence of (P, P'), P the (4.13)-scaled C(X, 0, 0, 1/230)"));
+        items.push(item(format!("4.3/sqf k={k}/tolerance"), tol, d.tolerance.to_f64(), "‖R‖∞ of P(X + c) = X^k·Q̃(X) + R(X), the paper's tolerance (a backward error is reported by `hensel-lab sqf --approx`)"));
+        for (j, text) in cof {
+            items.push(item(
+                format!("4.3/sqf k={k}/cofactor X^{j}"),
+                text,
+                d.cofactor.coeff(*j).to_f64(),
+                "cofactor Q̃(X − c) in the scaled variable",
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// (4.17): the Hensel series of the cluster factor.
 fn section_4_17(items: &mut Vec<Item>) -> Result<()> {
     use crate::algorithms::extended_hensel::hensel_series;
@@ -425,13 +486,19 @@ pub fn reproduce_items(progress: &mut dyn FnMut(usize, usize, &str)) -> Result<V
     let mut items = Vec::new();
     progress(
         1,
-        3,
+        4,
         "section 4.1: constants, C(X, 0.001, 0, 0), roots, Taylor series",
     );
     section_4_1(&mut items)?;
-    progress(2, 3, "section 4.3: scaling (4.13), cluster factor (4.16)");
+    progress(2, 4, "section 4.3: approximate square-free decompositions");
+    section_4_3_sqf(&mut items)?;
+    progress(
+        3,
+        4,
+        "section 4.3: scaling (4.13), (4.14), cluster factor (4.16)",
+    );
     section_4_3(&mut items)?;
-    progress(3, 3, "section 4.3: Hensel series (4.17)");
+    progress(4, 4, "section 4.3: Hensel series (4.17)");
     section_4_17(&mut items)?;
     Ok(items)
 }
