@@ -122,6 +122,10 @@ pub struct ApproxGcdOptions {
     pub max_iterations: usize,
     /// For exact fields: the bits to which iterates are rounded (see the module docs).
     pub exact_bits: u32,
+    /// The scan gives up (reporting degree 0 and `exhausted`) after this many candidate
+    /// degrees passed the Sylvester test but failed the Gauss–Newton test. Bounds the work on
+    /// inputs whose Sylvester matrices are nearly singular at every degree.
+    pub max_candidates: usize,
 }
 
 impl ApproxGcdOptions {
@@ -132,6 +136,7 @@ impl ApproxGcdOptions {
             weights: Weights::Normwise,
             max_iterations: 30,
             exact_bits: 256,
+            max_candidates: 8,
         }
     }
 
@@ -194,6 +199,9 @@ pub struct ApproxGcd<F: Ring> {
     pub attempts: Vec<GcdAttempt>,
     /// Gauss–Newton iterations used for the accepted degree.
     pub iterations: usize,
+    /// True when the scan stopped after `max_candidates` failed candidates (a lower degree
+    /// was not tried; the reported degree 0 is then only "none found").
+    pub exhausted: bool,
     /// Working precision in bits (`None` for exact arithmetic).
     pub precision_bits: Option<u32>,
 }
@@ -465,13 +473,25 @@ impl<F: RealField> GcdProblem<F> {
         let mut sylv = Mgs::new(self.field.clone(), self.opts.exact_bits);
         let mut columns = Vec::new();
         let mut attempts = Vec::new();
+        let weighted = self.opts.weights != Weights::Normwise;
+        let mut failed = 0usize;
         for k in (1..=m.min(n)).rev() {
-            self.extend_sylvester(&mut sylv, &mut columns, k);
-            let (sigma2, x) = sylv.sigma_min(&self.snap);
-            let frob2 = self.sylvester_frobenius2(k);
             let cols = (n - k + 1).max(m - k + 1);
-            let slack = self.floor * self.floor * frob2 * Magnitude::from_f64(64.0);
-            let bound2 = Magnitude::from_f64(cols as f64) * eps_abs2 + slack;
+            let (sigma2, x, frob2, bound2) = if weighted {
+                // row-scaled S_k (see `weighted_sylvester`): a fresh QR per degree
+                let (qr, frob2) = self.weighted_sylvester(k, &mut columns);
+                let (sigma2, x) = qr.sigma_min(&self.snap);
+                let slack = self.floor * self.floor * frob2 * Magnitude::from_f64(64.0);
+                let bound2 = Magnitude::from_f64(cols as f64) * (tol * tol) * self.data2 + slack;
+                (sigma2, x, frob2, bound2)
+            } else {
+                self.extend_sylvester(&mut sylv, &mut columns, k);
+                let (sigma2, x) = sylv.sigma_min(&self.snap);
+                let frob2 = self.sylvester_frobenius2(k);
+                let slack = self.floor * self.floor * frob2 * Magnitude::from_f64(64.0);
+                let bound2 = Magnitude::from_f64(cols as f64) * eps_abs2 + slack;
+                (sigma2, x, frob2, bound2)
+            };
             let sigma = sigma2.div(frob2).sqrt();
             if sigma2 > bound2 {
                 attempts.push(GcdAttempt {
@@ -489,6 +509,12 @@ impl<F: RealField> GcdProblem<F> {
             });
             if cand.beta <= tol {
                 return Ok(self.finish(cand, attempts));
+            }
+            failed += 1;
+            if failed >= self.opts.max_candidates.max(1) {
+                let mut out = self.trivial(attempts);
+                out.exhausted = k > 1;
+                return Ok(out);
             }
         }
         Ok(self.trivial(attempts))
@@ -522,6 +548,7 @@ impl<F: RealField> GcdProblem<F> {
                 rounding_floor: self.floor,
                 attempts: Vec::new(),
                 iterations: 0,
+                exhausted: false,
                 precision_bits: precision_bits(fl),
             };
         }
@@ -545,6 +572,7 @@ impl<F: RealField> GcdProblem<F> {
             rounding_floor: self.floor,
             attempts,
             iterations: 0,
+            exhausted: false,
             precision_bits: precision_bits(fl),
         }
     }
@@ -573,6 +601,7 @@ impl<F: RealField> GcdProblem<F> {
             rounding_floor: self.floor,
             attempts,
             iterations: c.iterations,
+            exhausted: false,
             precision_bits: precision_bits(fl),
         }
     }
@@ -580,6 +609,67 @@ impl<F: RealField> GcdProblem<F> {
     fn sylvester_frobenius2(&self, k: usize) -> Magnitude {
         Magnitude::from_f64((self.n - k + 1) as f64) * self.f2
             + Magnitude::from_f64((self.m - k + 1) as f64) * self.g2
+    }
+
+    /// The QR of `D·S_k` and `‖D·S_k‖_F²`, with the row scaling `d_r` the smallest weight of
+    /// any coefficient of `f` or `g` that the Sylvester matrix places in row `r`. Then for
+    /// perturbations `(δf, δg)`, `‖D·S_k(δf, δg)‖_F² ≤ max(m, n)−k+1 times
+    /// ‖(W_f δf, W_g δg)‖₂²`, so a weighted ε-GCD of degree `k` forces
+    /// `σ_min(D·S_k(f, g)) ≤ √(max(m, n) − k + 1)·ε·‖(W_f f, W_g g)‖₂`: a necessary test in the
+    /// weighted norm, much sharper than the unweighted one when the weights vary a lot.
+    /// `columns` is reset to the column order of the factorisation.
+    fn weighted_sylvester(
+        &self,
+        k: usize,
+        columns: &mut Vec<(bool, usize)>,
+    ) -> (Mgs<F>, Magnitude) {
+        let fl = &self.field;
+        let (m, n) = (self.m, self.n);
+        let rows = m + n - k + 1;
+        let mut d: Vec<Option<F::Element>> = vec![None; rows];
+        let mut lower = |r: usize, w: &F::Element| {
+            let keep = match &d[r] {
+                Some(x) => fl.lt(w, x),
+                None => true,
+            };
+            if keep {
+                d[r] = Some(w.clone());
+            }
+        };
+        for shift in 0..=(n - k) {
+            for (i, w) in self.wf.iter().enumerate() {
+                lower(i + shift, w);
+            }
+        }
+        for shift in 0..=(m - k) {
+            for (i, w) in self.wg.iter().enumerate() {
+                lower(i + shift, w);
+            }
+        }
+        let d: Vec<F::Element> = d
+            .into_iter()
+            .map(|x| x.unwrap_or_else(|| fl.one()))
+            .collect();
+        let mut qr = Mgs::new(fl.clone(), self.opts.exact_bits);
+        columns.clear();
+        let mut frob = fl.zero();
+        let mut push = |p: &[F::Element], shift: usize, is_f: bool, qr: &mut Mgs<F>| {
+            let mut col = vec![fl.zero(); rows];
+            for (j, c) in p.iter().enumerate() {
+                let t = fl.mul(c, &d[shift + j]);
+                fl.mul_add_assign(&mut frob, &t, &t);
+                col[shift + j] = t;
+            }
+            qr.push(col);
+            columns.push((is_f, shift));
+        };
+        for i in 0..=(n - k) {
+            push(&self.fs, i, true, &mut qr);
+        }
+        for i in 0..=(m - k) {
+            push(&self.gs, i, false, &mut qr);
+        }
+        (qr, fl.magnitude(&frob))
     }
 
     /// Adds the columns of `S_k` that `S_{k+1}` lacks (all of them at the first call).
@@ -620,8 +710,73 @@ impl<F: RealField> GcdProblem<F> {
             }
         }
         // (x is normalised as a whole: v and w keep their common scale)
+        if self.opts.weights != Weights::Normwise {
+            for _ in 0..2 {
+                if let Some((nv, nw)) = self.reweighted_null_vector(k, &v, &w) {
+                    v = nv;
+                    w = nw;
+                }
+            }
+        }
         let u = self.least_squares_u(k, &v, &w);
         Ok(self.gauss_newton(u, v, w))
+    }
+
+    /// The null vector of the row-weighted `S_k`: row `i` (the coefficient of `x^i` in
+    /// `f·w − g·v`) divided by the size a weighted perturbation of the data gives it,
+    /// `Σ_j |w_{i−j}|/W_f,j + Σ_j |v_{i−j}|/W_g,j` (from the current cofactors). For
+    /// coefficients of very different magnitudes this picks the null vector in the norm of
+    /// the weights rather than the unweighted one.
+    fn reweighted_null_vector(
+        &self,
+        k: usize,
+        v: &[F::Element],
+        w: &[F::Element],
+    ) -> Option<(Vec<F::Element>, Vec<F::Element>)> {
+        let fl = &self.field;
+        let (m, n) = (self.m, self.n);
+        let rows = m + n - k + 1;
+        let inv = |x: &F::Element| fl.try_inv(x).unwrap_or_else(|_| fl.one());
+        let sf: Vec<F::Element> = self.wf.iter().map(inv).collect();
+        let sg: Vec<F::Element> = self.wg.iter().map(inv).collect();
+        let mut scale = vec![fl.zero(); rows];
+        for (i, a) in w.iter().enumerate() {
+            let a = fl.abs(a);
+            for (j, b) in sf.iter().enumerate() {
+                fl.mul_add_assign(&mut scale[i + j], &a, b);
+            }
+        }
+        for (i, a) in v.iter().enumerate() {
+            let a = fl.abs(a);
+            for (j, b) in sg.iter().enumerate() {
+                fl.mul_add_assign(&mut scale[i + j], &a, b);
+            }
+        }
+        let rw: Vec<F::Element> = scale
+            .iter()
+            .map(|c| self.snap.apply(fl.try_inv(c).unwrap_or_else(|_| fl.one())))
+            .collect();
+        let mut qr = Mgs::new(fl.clone(), self.opts.exact_bits);
+        let weighted = |p: &[F::Element], i: usize| -> Vec<F::Element> {
+            let mut col = vec![fl.zero(); rows];
+            for (j, c) in p.iter().enumerate() {
+                col[i + j] = fl.mul(c, &rw[i + j]);
+            }
+            col
+        };
+        for i in 0..=(n - k) {
+            qr.push(weighted(&self.fs, i));
+        }
+        for i in 0..=(m - k) {
+            qr.push(weighted(&self.gs, i));
+        }
+        let (_, x) = qr.sigma_min(&self.snap);
+        if x.len() != (n - k + 1) + (m - k + 1) {
+            return None;
+        }
+        let nw: Vec<F::Element> = x[..=(n - k)].to_vec();
+        let nv: Vec<F::Element> = x[(n - k + 1)..].iter().map(|c| fl.neg(c)).collect();
+        Some((nv, nw))
     }
 
     /// `u` minimising `‖W_f(u·v − f)‖² + ‖W_g(u·w − g)‖²`.
