@@ -535,6 +535,11 @@ fn zeng_rounded_to_f64() {
     let ladder = approx_squarefree(&p, &opts).unwrap();
     check_zeng_roots(&ladder.structures[0], 1e-10);
     assert!(ladder.structures[0].backward_error.to_f64() < 1e-15);
+    // with the default (4.13) scaling (normwise in the scaled variable) the same structure is
+    // the only rung; the roots still have 10 digits
+    let scaled = approx_squarefree(&p, &SqfOptions::new(1e-10)).unwrap();
+    assert_eq!(scaled.structures.len(), 1);
+    check_zeng_roots(&scaled.structures[0], 1e-10);
     let mut opts = opts;
     opts.paper_candidates = false;
     let r = MpfrField::new(128);

@@ -1104,13 +1104,15 @@ pub fn approx_squarefree<F: RealField>(
             }),
         }
     }
-    // Pareto: ascending backward error, keep strictly increasing excess
+    // Pareto: ascending backward error, keep strictly increasing excess. Backward errors at
+    // or below the rounding floor are indistinguishable from zero: among those, only the most
+    // multiple structure is kept.
+    let effective = |b: Magnitude| b.max(floor);
     groups.sort_by(|a, b| {
-        a.best
-            .fit
-            .backward_error
-            .partial_cmp(&b.best.fit.backward_error)
+        effective(a.best.fit.backward_error)
+            .partial_cmp(&effective(b.best.fit.backward_error))
             .unwrap_or(std::cmp::Ordering::Equal)
+            .then(b.best.excess.cmp(&a.best.excess))
     });
     let mut kept: Vec<Group<F>> = Vec::new();
     for g in groups {
