@@ -49,6 +49,8 @@
 //! scans every `k`), O((m + n)²·(m + n − 2k)) when it stops at a high degree `k`; each
 //! Gauss–Newton step O((m + n)·(m + n − k)²).
 
+#![allow(clippy::needless_range_loop, clippy::type_complexity)]
+
 use crate::domain::{Magnitude, RealField, Ring};
 use crate::error::{Error, Result};
 use crate::poly::DensePoly;

@@ -800,7 +800,7 @@ fn multi_integer_primitive(p: &MultiPoly<RationalField>) -> MultiPoly<RationalFi
         lcm.lcm_mut(c.denom());
     }
     for c in p.coeffs() {
-        g.gcd_mut(&Integer::from(c.numer() * Integer::from(&lcm / c.denom())));
+        g.gcd_mut(&(c.numer() * Integer::from(&lcm / c.denom())));
     }
     if *lead < 0 {
         g = -g;

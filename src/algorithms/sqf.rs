@@ -34,6 +34,8 @@
 //! inexact polynomials", Math. Comp. 74 (2005) 869–903; Z. Zeng, "The numerical greatest
 //! common divisor of univariate polynomials", Contemp. Math. 556 (2011).
 
+#![allow(clippy::type_complexity)]
+
 use crate::algorithms::approx_gcd::{
     ApproxGcdOptions, Mgs, Snap, Weights, approx_gcd, conv, dot, precision_bits, rounding_floor,
 };
@@ -302,8 +304,7 @@ pub fn paper_decompositions<F: RealField>(p: &DensePoly<F>) -> Result<Vec<PaperD
     let mut a = big.clone();
     let mut b = big.derivative().monic()?;
     let mut out = Vec::new();
-    loop {
-        let Some(db) = b.degree() else { break };
+    while let Some(db) = b.degree() {
         if db == 0 {
             break;
         }
@@ -410,7 +411,7 @@ fn factor_roots<F: RealField>(f: &DensePoly<F>) -> Result<Vec<Centre<F>>> {
         Some(_) => {
             let q = f.change_field(&crate::domain::RationalField)?;
             let bits = precision_bits(&field).unwrap_or(256);
-            let digits = ((bits as f64) * 0.30103).ceil() as u32 + 2;
+            let digits = ((bits as f64) * std::f64::consts::LOG10_2).ceil() as u32 + 2;
             let set = roots_exact_with(&q, &RootOptions::new(digits))?;
             let mut out = Vec::new();
             for r in &set.roots {
