@@ -43,7 +43,7 @@ fn noisy(p: &DensePoly<RationalField>, eta: f64, rng: &mut Lcg) -> DensePoly<Rat
             .iter()
             .map(|c| {
                 let r = Rational::from_f64(rng.next()).unwrap();
-                Rational::from(c * (Rational::from(1) + Rational::from(&e * &r)))
+                (c * (Rational::from(1) + Rational::from(&e * &r)))
             })
             .collect(),
     )
@@ -61,7 +61,7 @@ fn joint_relative_distance(
     };
     let num = sq(&ft.sub(f)) + sq(&gt.sub(g));
     let den = sq(f) + sq(g);
-    (Rational::from(num / den).to_f64()).sqrt()
+    ((num / den).to_f64()).sqrt()
 }
 
 fn distinct_roots() -> impl Strategy<Value = Vec<Rational>> {

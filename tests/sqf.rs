@@ -87,7 +87,7 @@ fn noisy(p: &DensePoly<RationalField>, eta: f64, rng: &mut Lcg) -> DensePoly<Rat
             .iter()
             .map(|c| {
                 let r = Rational::from_f64(rng.next()).unwrap();
-                Rational::from(c * (Rational::from(1) + Rational::from(&e * &r)))
+                c * (Rational::from(1) + Rational::from(&e * &r))
             })
             .collect(),
     )
@@ -393,9 +393,8 @@ fn section_4_3_backward_errors() {
     let norm2 = |x: &DensePoly<RationalField>| -> Rational {
         x.coeffs().iter().map(|c| Rational::from(c * c)).sum()
     };
-    let dist = |x: &DensePoly<RationalField>| -> f64 {
-        (Rational::from(norm2(&x.sub(p)) / norm2(p)).to_f64()).sqrt()
-    };
+    let dist =
+        |x: &DensePoly<RationalField>| -> f64 { ((norm2(&x.sub(p)) / norm2(p)).to_f64()).sqrt() };
     let d = paper_decompositions(p).unwrap();
     for s in &ladder.structures {
         let k = s.multiplicities[0];
@@ -623,7 +622,7 @@ fn two_close_clusters_merge_or_split() {
     assert!(structures.contains(&vec![3, 2]), "{structures:?}");
     let merged = &ladder.structures[0];
     // an explicit merged polynomial: (x − c)^5 (x + 2)(x − 3), c the weighted mean
-    let c = Rational::from(&one + Rational::from(&delta * q(2, 5)));
+    let c = (&one + (&delta * q(2, 5)));
     let explicit = from_structure(&[(c, 5), ((-2).into(), 1), (3.into(), 1)]);
     let (work, s) = scale_4_13(&p, 256).unwrap();
     let (explicit_scaled, _) = {
@@ -632,7 +631,7 @@ fn two_close_clusters_merge_or_split() {
         let mut pw = Rational::from(1);
         let mut out = vec![Rational::new(); n + 1];
         for k in (0..=n).rev() {
-            out[k] = Rational::from(explicit.coeff(k) * &pw);
+            out[k] = explicit.coeff(k) * &pw;
             pw *= &s;
         }
         (DensePoly::new(RationalField, out), ())
@@ -640,7 +639,7 @@ fn two_close_clusters_merge_or_split() {
     let norm2 = |x: &DensePoly<RationalField>| -> Rational {
         x.coeffs().iter().map(|c| Rational::from(c * c)).sum()
     };
-    let bound = (Rational::from(norm2(&explicit_scaled.sub(&work)) / norm2(&work)).to_f64()).sqrt();
+    let bound = ((norm2(&explicit_scaled.sub(&work)) / norm2(&work)).to_f64()).sqrt();
     let beta = merged.backward_error.to_f64();
     assert!(
         beta <= bound * 1.0001 && beta > 1e-30,
