@@ -4,7 +4,7 @@
 
 use criterion::{BenchmarkId, Criterion, black_box, criterion_group, criterion_main};
 use hensel_lab::algorithms::hensel::hensel_lift;
-use hensel_lab::domain::{F64Field, Field, MpfrField, RationalField, Ring, ZeroTest, convert};
+use hensel_lab::domain::{F64Field, Field, MpfrField, RationalField, ZeroTest, convert};
 use hensel_lab::poly::{DensePoly, MultiPoly};
 use hensel_lab::study::example1::{PARAMS, cbar, printed_centre};
 
