@@ -412,11 +412,14 @@ fn ladder_output<F: RealField>(
         ladder.tolerance,
         weights_name(ladder.weights),
         if ladder.scaled {
-            format!(", scaled by (4.13): X = {scale}*{var}")
+            format!(
+                ", scaled by (4.13) with s = {scale}: factors in the scaled variable X = s*{var}"
+            )
         } else {
             String::new()
         }
     );
+    let sv = if ladder.scaled { "X" } else { var };
     if ladder.structures.is_empty() {
         text += "  no multiple roots within the tolerance\n";
     }
@@ -425,12 +428,12 @@ fn ladder_output<F: RealField>(
             .multiplicities
             .iter()
             .zip(v["centres_scaled"].as_array().into_iter().flatten())
-            .map(|(m, c)| format!("(X - ({}))^{m}", c.as_str().unwrap_or("")))
+            .map(|(m, c)| format!("({sv} - ({}))^{m}", c.as_str().unwrap_or("")))
             .collect();
         text += &format!(
             "  {} * ({})\n    tolerance (paper, ||R||inf) {}, backward error {}{}, condition {}\n    refined centres ({var}): {}\n",
             cl.join(" * "),
-            v["cofactor_scaled"].as_str().unwrap_or(""),
+            poly_string(&s.cofactor_scaled, sv, bits),
             s.tolerance_remainder,
             s.backward_error,
             s.paper_backward_error
