@@ -241,28 +241,15 @@ fn section_4_3(items: &mut Vec<Item>) -> Result<()> {
         ([0, 2, 0, 0], "7.081e-10"),
     ];
     for (e, text) in printed_414 {
-        let names = ["X", "am", "e", "f"];
-        let mono: Vec<String> = e
-            .iter()
-            .zip(names)
-            .filter(|(k, _)| **k > 0)
-            .map(|(k, n)| {
-                if *k == 1 {
-                    n.to_string()
-                } else {
-                    format!("{n}^{k}")
-                }
-            })
-            .collect();
+        let mono = paper_monomial(&e);
         let id = if mono.is_empty() {
             "1".to_string()
         } else {
-            mono.join("*")
+            mono
         };
         items.push(item(format!("4.14/{id}"), text, shifted.coeff_of(&e).to_f64(), "C̄ after f → f + 1/230, X → 0.19046X, X → X + 7.4044e-6 (printed centre), before dropping tiny terms; these terms are not rounding noise (they carry many correct digits at 256 bits)"));
     }
     let chat: &MultiPoly<MpfrField> = &lift.factors[0];
-    let names = ["X", "am", "e", "f"];
     let printed: [([u32; 4], &str); 15] = [
         ([2, 1, 0, 0], "0.1172"),
         ([2, 0, 0, 1], "0.00362"),
@@ -281,20 +268,8 @@ fn section_4_3(items: &mut Vec<Item>) -> Result<()> {
         ([1, 0, 1, 1], "-1.38e-6"),
     ];
     for (e, text) in printed {
-        let mono: Vec<String> = e
-            .iter()
-            .zip(names)
-            .filter(|(k, _)| **k > 0)
-            .map(|(k, n)| {
-                if *k == 1 {
-                    n.to_string()
-                } else {
-                    format!("{n}^{k}")
-                }
-            })
-            .collect();
         let mut it = item(
-            format!("4.16/{}", mono.join("*")),
+            format!("4.16/{}", paper_monomial(&e)),
             text,
             chat.coeff_of(&e).to_f64(),
             "cubic cluster factor: shift f → f + 1/230, scale, shift to 7.4044e-6, drop |c| < 1e-10, lift X³·G0 to order 4",
@@ -461,6 +436,15 @@ fn section_4_17(items: &mut Vec<Item>) -> Result<()> {
         });
     }
     Ok(())
+}
+
+/// `X^2*am*f` for exponents over `[X, alpha_m0, e_plus, f_plus]`, with the paper's short names.
+fn paper_monomial(e: &[u32]) -> String {
+    let names: Vec<String> = ["X", "am", "e", "f"]
+        .iter()
+        .map(|n| n.to_string())
+        .collect();
+    crate::poly::display_monomial(&names, e)
 }
 
 fn lift_defect_before_trim(shifted: &MultiPoly<MpfrField>) -> Result<Magnitude> {
