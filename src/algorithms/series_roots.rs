@@ -96,12 +96,6 @@ fn eval_at_series<F: Field>(
     acc
 }
 
-fn derivative_poly<F: Field>(
-    p: &DensePoly<crate::poly::MultiPolyRing<F>>,
-) -> DensePoly<crate::poly::MultiPolyRing<F>> {
-    p.derivative()
-}
-
 /// Refines ζ as a simple root of the univariate `g(X) = F(X, u0)` (Newton's method), and
 /// returns `(ζ, g'(ζ))`.
 ///
@@ -216,7 +210,7 @@ pub fn taylor_root_newton<F: Field>(
     let (g, z, d) = prepare(f, x, params, point, root)?;
     let ring = f.ring().clone();
     let vars = g.ring().vars().clone();
-    let dg = derivative_poly(&g);
+    let dg = g.derivative();
     let mut xs = Series::new(
         MultiPoly::constant(ring.clone(), vars.clone(), z.clone()),
         0,
@@ -230,9 +224,6 @@ pub fn taylor_root_newton<F: Field>(
         let step = fx.mul(&dfx.inv()?);
         xs = xe.sub(&step);
         known = next;
-    }
-    if order == 0 {
-        xs = Series::new(xs.to_poly(), 0);
     }
     Ok(TaylorRoot {
         series: xs,
