@@ -43,8 +43,8 @@
 
 use crate::algorithms::roots::{RootOptions, roots_exact_complex_with};
 use crate::domain::{
-    ComplexF64Field, ComplexMpfrField, ConvertExact, F64Field, Field, MpfrField, RationalField,
-    ZeroTest,
+    BallF64Field, BallMpfrField, ComplexF64Field, ComplexMpfrField, ConvertExact, F64Ball,
+    F64Field, Field, MpfrBall, MpfrField, RationalField, ZeroTest,
 };
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, Vars};
@@ -99,6 +99,21 @@ impl SquareRoots for ComplexMpfrField {
 impl SquareRoots for ComplexF64Field {
     fn sqrt_checked(&self, a: &num_complex::Complex64) -> Option<num_complex::Complex64> {
         Some(a.sqrt())
+    }
+}
+
+/// A ball inside `[0, ∞)` has a certified square-root ball; a ball containing a negative
+/// number (also one straddling zero) has none, see [`BallMpfrField::sqrt`].
+impl SquareRoots for BallMpfrField {
+    fn sqrt_checked(&self, a: &MpfrBall) -> Option<MpfrBall> {
+        self.sqrt(a)
+    }
+}
+
+/// As for [`BallMpfrField`]: see [`BallF64Field::sqrt`].
+impl SquareRoots for BallF64Field {
+    fn sqrt_checked(&self, a: &F64Ball) -> Option<F64Ball> {
+        self.sqrt(a)
     }
 }
 

@@ -372,6 +372,105 @@ impl Magnitude {
     }
 }
 
+/// Exact conversions and comparisons against floats (used by ball arithmetic).
+///
+/// A magnitude `m · 2^e` has a 53-bit mantissa, so it is exactly a 53-bit MPFR value whenever
+/// `e` lies in MPFR's exponent range; the methods below are exact there and round in the stated
+/// direction outside it.
+impl Magnitude {
+    /// An upper bound of `self` as a `prec`-bit MPFR value (exact when `prec ≥ 53` and the
+    /// exponent is in MPFR's range; `+∞` above that range, the smallest positive float below
+    /// it).
+    ///
+    /// ```
+    /// use hensel_lab::domain::Magnitude;
+    /// let m = Magnitude::from_f64(0.1);
+    /// assert_eq!(m.to_float_up(53), 0.1);
+    /// assert!(m.to_float_up(2) >= 0.1);
+    /// ```
+    pub fn to_float_up(&self, prec: u32) -> rug::Float {
+        use rug::float::{Round, exp_max, exp_min};
+        if self.is_zero() {
+            return rug::Float::new(prec);
+        }
+        if self.is_infinite() || self.exp > i64::from(exp_max()) {
+            return rug::Float::with_val(prec, rug::float::Special::Infinity);
+        }
+        if self.exp < i64::from(exp_min()) {
+            // value < 2^exp < 2^(emin − 1), the smallest positive float
+            let mut f = rug::Float::with_val(prec, 0.5);
+            f <<= exp_min();
+            return f;
+        }
+        let (mut f, _) = rug::Float::with_val_round(prec, self.mant, Round::Up);
+        // exact: the exponent stays in range
+        f <<= self.exp as i32;
+        f
+    }
+
+    /// An upper bound of `self` as an f64 (`+∞` above the f64 range, the smallest subnormal
+    /// 2^-1074 for positive values below it).
+    pub fn to_f64_up(&self) -> f64 {
+        if self.is_zero() || self.is_infinite() {
+            return self.mant;
+        }
+        if self.exp > 1025 {
+            return f64::INFINITY;
+        }
+        if self.exp < -1074 {
+            return f64::from_bits(1);
+        }
+        // exact 53-bit value, then one directed rounding (subnormals included)
+        let mut f = rug::Float::with_val(53, self.mant);
+        f <<= self.exp as i32;
+        f.to_f64_round(rug::float::Round::Up)
+    }
+
+    /// Compares `self` with `|x|` exactly (`None` when `x` is NaN).
+    ///
+    /// ```
+    /// use hensel_lab::domain::Magnitude;
+    /// use std::cmp::Ordering;
+    /// let x = rug::Float::with_val(200, -3) / 7u32;
+    /// let m = Magnitude::from_float(&x); // rounded to 53 bits
+    /// assert_ne!(m.cmp_abs_float(&x), Some(Ordering::Equal));
+    /// assert_eq!(Magnitude::from_f64(0.5).cmp_abs_float(&rug::Float::with_val(9, -0.5)), Some(Ordering::Equal));
+    /// ```
+    pub fn cmp_abs_float(&self, x: &rug::Float) -> Option<Ordering> {
+        if x.is_nan() {
+            return None;
+        }
+        if x.is_infinite() {
+            return Some(if self.is_infinite() {
+                Ordering::Equal
+            } else {
+                Ordering::Less
+            });
+        }
+        if x.is_zero() {
+            return Some(if self.is_zero() {
+                Ordering::Equal
+            } else {
+                Ordering::Greater
+            });
+        }
+        if self.is_zero() {
+            return Some(Ordering::Less);
+        }
+        if self.is_infinite() {
+            return Some(Ordering::Greater);
+        }
+        // both m·2^e with m in [0.5, 1): the exponents decide unless they are equal
+        let xe = i64::from(x.get_exp().expect("finite non-zero"));
+        if self.exp != xe {
+            return Some(self.exp.cmp(&xe));
+        }
+        let mut m = rug::Float::with_val(53, self.mant);
+        m <<= xe as i32;
+        m.partial_cmp(&*x.as_abs())
+    }
+}
+
 impl PartialOrd for Magnitude {
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
         Some(match (self.is_zero(), other.is_zero()) {

@@ -25,9 +25,12 @@
 //! *structural* test (every bit zero): it is used only to keep containers canonical (no stored
 //! zero coefficients), never to decide a mathematical question about an inexact number.
 //!
-//! A new field (for instance a ball type) plugs in by implementing these traits; the algorithms
-//! do not change.
+//! A new field plugs in by implementing these traits; the algorithms do not change. The ball
+//! fields [`BallMpfrField`] and [`BallF64Field`] (midpoint–radius arithmetic with rigorous
+//! radii) are such fields: their zero tests answer `Undecided` when a ball straddles the
+//! threshold, and the algorithms turn that into [`Error::InsufficientPrecision`].
 
+mod ball;
 mod complex;
 mod f64_field;
 mod magnitude;
@@ -36,13 +39,16 @@ mod num_rational;
 mod rational;
 mod zero_test;
 
+pub use ball::{
+    BallF64Field, BallMpfrField, F64Ball, MpfrBall, with_increasing_precision,
+};
 pub use complex::{ComplexF64Field, ComplexMpfrField};
 pub use f64_field::F64Field;
 pub use magnitude::Magnitude;
 pub use mpfr::MpfrField;
 pub use num_rational::BigRationalField;
 pub use rational::{RationalField, parse_decimal, rational_to_decimal};
-pub use zero_test::{Decision, ZeroTest};
+pub use zero_test::{Decision, ZeroTest, insufficient_precision};
 
 use crate::error::{Error, Result};
 use rug::Rational;
@@ -316,7 +322,7 @@ pub(crate) fn fmt_float(x: &rug::Float, f: &mut fmt::Formatter<'_>) -> fmt::Resu
 }
 
 /// rug prints `1.2340000e5`; make it `1.234e5`, and keep plain numbers plain.
-fn tidy_float_string(s: &str) -> String {
+pub(crate) fn tidy_float_string(s: &str) -> String {
     let (mant, exp) = match s.find(['e', 'E']) {
         Some(i) => (&s[..i], Some(&s[i + 1..])),
         None => (s, None),

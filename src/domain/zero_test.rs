@@ -21,6 +21,7 @@
 //! tolerance (an approximate-GCD ε): build the policy from the one you mean.
 
 use super::{Magnitude, Ring};
+use crate::error::{Error, Result};
 
 /// The answer of a zero test. Exact and point-valued fields never answer `Undecided`; balls
 /// that contain zero but are wider than the threshold do.
@@ -111,17 +112,77 @@ impl ZeroTest {
         }
         let t = self.threshold(reference);
         let m = ring.magnitude(a);
-        if m + radius <= t {
+        if radius.is_zero() {
+            return if m <= t {
+                Decision::Zero
+            } else {
+                Decision::NonZero
+            };
+        }
+        // a ball: directed comparisons, so that `Zero` / `NonZero` hold for every point of it
+        // (`magnitude` may be rounded to nearest; widening by two ulps covers that)
+        if m.widen_up(2).add_up(radius) <= t {
             Decision::Zero
-        } else if m > t + radius {
+        } else if m.widen_down(2) > t.add_up(radius) {
             Decision::NonZero
         } else {
             Decision::Undecided
         }
     }
 
+    /// [`ZeroTest::decide`] for algorithms that must not guess: `Ok(true)` for
+    /// [`Decision::Zero`], `Ok(false)` for [`Decision::NonZero`].
+    ///
+    /// # Errors
+    /// [`Error::InsufficientPrecision`] for [`Decision::Undecided`] (a ball straddling the
+    /// threshold), naming `what` was being decided.
+    ///
+    /// ```
+    /// use hensel_lab::domain::{BallMpfrField, Magnitude, MpfrBall, Ring, ZeroTest};
+    /// let f = BallMpfrField::new(64);
+    /// let fuzzy = MpfrBall::new(rug::Float::with_val(64, 1e-30), Magnitude::from_f64(1e-20));
+    /// assert!(ZeroTest::EXACT.is_zero_checked(&f, &fuzzy, Magnitude::ONE, "a pivot").is_err());
+    /// assert_eq!(ZeroTest::EXACT.is_zero_checked(&f, &f.one(), Magnitude::ONE, "a pivot").unwrap(), false);
+    /// ```
+    pub fn is_zero_checked<R: Ring>(
+        &self,
+        ring: &R,
+        a: &R::Element,
+        reference: Magnitude,
+        what: &str,
+    ) -> Result<bool> {
+        match self.decide(ring, a, reference) {
+            Decision::Zero => Ok(true),
+            Decision::NonZero => Ok(false),
+            Decision::Undecided => Err(insufficient_precision(
+                ring,
+                format!(
+                    "whether {what} is zero ({} with error radius {})",
+                    ring.to_string(a),
+                    ring.error_radius(a)
+                ),
+            )),
+        }
+    }
+
     /// True only when the decision is [`Decision::Zero`].
     pub fn is_negligible<R: Ring>(&self, ring: &R, a: &R::Element, reference: Magnitude) -> bool {
         self.decide(ring, a, reference) == Decision::Zero
+    }
+}
+
+/// The error for a question that `ring` cannot decide at its precision:
+/// [`Error::InsufficientPrecision`] with the ring's precision in bits (`−log2` of its unit
+/// roundoff; 0 for exact rings).
+pub fn insufficient_precision<R: Ring>(ring: &R, what: impl Into<String>) -> Error {
+    let u = ring.unit_roundoff();
+    let bits = if u.is_zero() {
+        0
+    } else {
+        (-u.log2()).round().clamp(0.0, f64::from(u32::MAX)) as u32
+    };
+    Error::InsufficientPrecision {
+        bits,
+        what: what.into(),
     }
 }
