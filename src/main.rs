@@ -26,7 +26,8 @@ enum Command {
         /// Read the expression from a file instead.
         #[arg(long, value_name = "F")]
         file: Option<PathBuf>,
-        /// Coefficient field: q, q-num, f64, mpfr:BITS, complex-f64, complex-mpfr:BITS.
+        /// Coefficient field: q, q-num, f64, mpfr:BITS, complex-f64, complex-mpfr:BITS, ball:BITS,
+        /// ball-f64.
         #[arg(long, default_value = "q", value_parser = parse_field)]
         field: FieldSpec,
         /// Variable order, comma-separated (default: the names found, sorted).
@@ -78,7 +79,7 @@ enum Command {
         /// MPFR precision in bits (default 256).
         #[arg(long, conflicts_with = "field")]
         prec: Option<u32>,
-        /// The field: q (rational root), f64 or mpfr:BITS.
+        /// The field: q (rational root), f64, mpfr:BITS, ball:BITS or ball-f64 (real roots).
         #[arg(long, value_parser = parse_field)]
         field: Option<FieldSpec>,
         /// Constant set for --aircraft (paper or derived).
@@ -154,7 +155,7 @@ enum Command {
         /// MPFR precision in bits (default 256).
         #[arg(long, conflicts_with = "field")]
         prec: Option<u32>,
-        /// The field: q, f64 or mpfr:BITS.
+        /// The field: q, f64, mpfr:BITS, ball:BITS or ball-f64.
         #[arg(long, value_parser = parse_field)]
         field: Option<FieldSpec>,
         /// Constant set for --aircraft (paper or derived).
@@ -188,7 +189,7 @@ enum Command {
         /// MPFR precision in bits (default 256).
         #[arg(long, conflicts_with = "field")]
         prec: Option<u32>,
-        /// The field: q, f64 or mpfr:BITS.
+        /// The field: q, f64, mpfr:BITS, ball:BITS or ball-f64.
         #[arg(long, value_parser = parse_field)]
         field: Option<FieldSpec>,
         /// Print one JSON object instead of text.

@@ -1,4 +1,5 @@
-//! `--field` values: `q`, `q-num`, `f64`, `mpfr:BITS`, `complex-f64`, `complex-mpfr:BITS`.
+//! `--field` values: `q`, `q-num`, `f64`, `mpfr:BITS`, `complex-f64`, `complex-mpfr:BITS`,
+//! `ball:BITS`, `ball-f64`.
 
 use crate::domain::{Magnitude, MpfrField};
 use crate::error::{Error, Result};
@@ -13,6 +14,8 @@ use std::str::FromStr;
 /// assert_eq!(f, FieldSpec::Mpfr(200));
 /// assert_eq!(f.to_string(), "mpfr:200");
 /// assert!("mpfr:1".parse::<FieldSpec>().is_err());
+/// assert_eq!("ball:128".parse::<FieldSpec>().unwrap(), FieldSpec::BallMpfr(128));
+/// assert_eq!("ball-f64".parse::<FieldSpec>().unwrap().to_string(), "ball-f64");
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FieldSpec {
@@ -28,6 +31,11 @@ pub enum FieldSpec {
     ComplexF64,
     /// Complex numbers with MPFR parts of the given number of bits.
     ComplexMpfr(u32),
+    /// Real balls with MPFR midpoints of the given number of bits
+    /// ([`crate::domain::BallMpfrField`]).
+    BallMpfr(u32),
+    /// Real balls with f64 midpoints ([`crate::domain::BallF64Field`]).
+    BallF64,
 }
 
 impl FieldSpec {
@@ -35,8 +43,8 @@ impl FieldSpec {
     pub fn precision_bits(&self) -> Option<u32> {
         match self {
             FieldSpec::Q | FieldSpec::QNum => None,
-            FieldSpec::F64 | FieldSpec::ComplexF64 => Some(53),
-            FieldSpec::Mpfr(p) | FieldSpec::ComplexMpfr(p) => Some(*p),
+            FieldSpec::F64 | FieldSpec::ComplexF64 | FieldSpec::BallF64 => Some(53),
+            FieldSpec::Mpfr(p) | FieldSpec::ComplexMpfr(p) | FieldSpec::BallMpfr(p) => Some(*p),
         }
     }
 
@@ -49,6 +57,11 @@ impl FieldSpec {
     /// True for the complex fields.
     pub fn is_complex(&self) -> bool {
         matches!(self, FieldSpec::ComplexF64 | FieldSpec::ComplexMpfr(_))
+    }
+
+    /// True for the ball fields (midpoint–radius arithmetic).
+    pub fn is_ball(&self) -> bool {
+        matches!(self, FieldSpec::BallMpfr(_) | FieldSpec::BallF64)
     }
 }
 
@@ -69,14 +82,17 @@ impl FromStr for FieldSpec {
             "q-num" => Ok(FieldSpec::QNum),
             "f64" => Ok(FieldSpec::F64),
             "complex-f64" => Ok(FieldSpec::ComplexF64),
+            "ball-f64" => Ok(FieldSpec::BallF64),
             _ => {
                 if let Some(t) = s.strip_prefix("mpfr:") {
                     Ok(FieldSpec::Mpfr(bits(t, "mpfr")?))
                 } else if let Some(t) = s.strip_prefix("complex-mpfr:") {
                     Ok(FieldSpec::ComplexMpfr(bits(t, "complex-mpfr")?))
+                } else if let Some(t) = s.strip_prefix("ball:") {
+                    Ok(FieldSpec::BallMpfr(bits(t, "ball")?))
                 } else {
                     Err(Error::invalid(format!(
-                        "unknown field '{s}' (expected q, q-num, f64, mpfr:BITS, complex-f64 or complex-mpfr:BITS)"
+                        "unknown field '{s}' (expected q, q-num, f64, mpfr:BITS, complex-f64, complex-mpfr:BITS, ball:BITS or ball-f64)"
                     )))
                 }
             }
@@ -93,6 +109,8 @@ impl fmt::Display for FieldSpec {
             FieldSpec::Mpfr(p) => write!(f, "mpfr:{p}"),
             FieldSpec::ComplexF64 => write!(f, "complex-f64"),
             FieldSpec::ComplexMpfr(p) => write!(f, "complex-mpfr:{p}"),
+            FieldSpec::BallMpfr(p) => write!(f, "ball:{p}"),
+            FieldSpec::BallF64 => write!(f, "ball-f64"),
         }
     }
 }
@@ -124,6 +142,14 @@ macro_rules! with_field {
             }
             $crate::cli::FieldSpec::ComplexMpfr(p) => {
                 let $f = $crate::domain::ComplexMpfrField::new(p);
+                $body
+            }
+            $crate::cli::FieldSpec::BallMpfr(p) => {
+                let $f = $crate::domain::BallMpfrField::new(p);
+                $body
+            }
+            $crate::cli::FieldSpec::BallF64 => {
+                let $f = $crate::domain::BallF64Field;
                 $body
             }
         }

@@ -4,7 +4,10 @@
 
 use super::FieldSpec;
 use crate::algorithms::hensel::{HenselLift, hensel_lift};
-use crate::domain::{ConvertExact, F64Field, Magnitude, MpfrField, RationalField, Ring, ZeroTest};
+use crate::domain::{
+    BallF64Field, BallMpfrField, ConvertExact, F64Field, Magnitude, MpfrField, RationalField, Ring,
+    ZeroTest,
+};
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, ParseOptions, Vars, parse_exact, parse_with};
 use rug::Rational;
@@ -180,7 +183,7 @@ fn render<F: ConvertExact>(
 ///
 /// # Errors
 /// Bad factors (not multiplying to F(X, 0), not coprime), unknown names, a field that is not
-/// q, f64 or mpfr:BITS.
+/// q, f64, mpfr:BITS, ball:BITS or ball-f64.
 pub fn hensel_command(args: &HenselArgs) -> Result<(String, Value)> {
     match args.field {
         FieldSpec::Q => {
@@ -196,8 +199,17 @@ pub fn hensel_command(args: &HenselArgs) -> Result<(String, Value)> {
             let (l, d) = lift_in(&f, args)?;
             Ok(render(&f, args, l, d))
         }
+        FieldSpec::BallMpfr(p) => {
+            let f = BallMpfrField::try_new(p)?;
+            let (l, d) = lift_in(&f, args)?;
+            Ok(render(&f, args, l, d))
+        }
+        FieldSpec::BallF64 => {
+            let (l, d) = lift_in(&BallF64Field, args)?;
+            Ok(render(&BallF64Field, args, l, d))
+        }
         other => Err(Error::invalid(format!(
-            "hensel runs over q, f64 or mpfr:BITS, not {other}"
+            "hensel runs over q, f64, mpfr:BITS, ball:BITS or ball-f64, not {other}"
         ))),
     }
 }

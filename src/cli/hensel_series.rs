@@ -14,8 +14,8 @@ use crate::algorithms::extended_hensel::{HenselSeries, SquareRoots, hensel_serie
 use crate::algorithms::hensel::hensel_lift;
 use crate::cli::FieldSpec;
 use crate::domain::{
-    ComplexF64Field, ComplexMpfrField, ConvertExact, F64Field, Magnitude, MpfrField, RationalField,
-    ZeroTest,
+    BallF64Field, BallMpfrField, ComplexF64Field, ComplexMpfrField, ConvertExact, F64Field,
+    Magnitude, MpfrField, RationalField, ZeroTest,
 };
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, parse_exact};
@@ -81,8 +81,10 @@ pub fn hensel_series_command(args: &HenselSeriesArgs) -> Result<(String, Value)>
         FieldSpec::Mpfr(bits) => run(&MpfrField::try_new(bits)?, &f, args),
         FieldSpec::ComplexF64 => run(&ComplexF64Field, &f, args),
         FieldSpec::ComplexMpfr(bits) => run(&ComplexMpfrField::try_new(bits)?, &f, args),
+        FieldSpec::BallMpfr(bits) => run(&BallMpfrField::try_new(bits)?, &f, args),
+        FieldSpec::BallF64 => run(&BallF64Field, &f, args),
         FieldSpec::QNum => Err(Error::invalid(
-            "hensel-series runs over q, f64, mpfr:BITS and their complex versions, not q-num",
+            "hensel-series runs over q, f64, mpfr:BITS, their complex versions and the ball fields, not q-num",
         )),
     }
 }

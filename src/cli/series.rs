@@ -9,8 +9,8 @@ use crate::algorithms::series_roots::{
     taylor_root_newton,
 };
 use crate::domain::{
-    ComplexF64Field, ComplexField, ComplexMpfrField, ConvertExact, F64Field, Magnitude, MpfrField,
-    RationalField, Ring,
+    BallF64Field, BallMpfrField, ComplexF64Field, ComplexField, ComplexMpfrField, ConvertExact,
+    F64Field, Magnitude, MpfrField, RationalField, RealField, Ring,
 };
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, ParseOptions, display_monomial, parse_with};
@@ -154,7 +154,24 @@ pub fn series_command(args: &SeriesArgs) -> Result<(String, Value)> {
                 c.from_parts(&chosen.re.to_f64(), &chosen.im.to_f64()),
             )?
         }
-        (FieldSpec::QNum, _) => return Err(Error::invalid("series runs over q, f64 or mpfr:BITS")),
+        (FieldSpec::BallMpfr(p), true) => {
+            let f = BallMpfrField::try_new(p)?;
+            run(&f, args, &params, f.from_point(&chosen.re))?
+        }
+        (FieldSpec::BallF64, true) => {
+            let f = BallF64Field;
+            run(&f, args, &params, f.from_f64(chosen.re.to_f64())?)?
+        }
+        (FieldSpec::BallMpfr(_) | FieldSpec::BallF64, false) => {
+            return Err(Error::invalid(
+                "the ball fields are real and this root is not: use complex-mpfr:BITS",
+            ));
+        }
+        (FieldSpec::QNum, _) => {
+            return Err(Error::invalid(
+                "series runs over q, f64, mpfr:BITS, the complex fields and the ball fields",
+            ));
+        }
     };
     // collisions (exact)
     let mut coll = Vec::new();
