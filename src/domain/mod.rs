@@ -37,17 +37,17 @@ mod magnitude;
 mod mpfr;
 mod num_rational;
 mod rational;
+mod tracked;
 mod zero_test;
 
-pub use ball::{
-    BallF64Field, BallMpfrField, F64Ball, MpfrBall, with_increasing_precision,
-};
+pub use ball::{BallF64Field, BallMpfrField, F64Ball, MpfrBall, with_increasing_precision};
 pub use complex::{ComplexF64Field, ComplexMpfrField};
 pub use f64_field::F64Field;
 pub use magnitude::Magnitude;
 pub use mpfr::MpfrField;
 pub use num_rational::BigRationalField;
 pub use rational::{RationalField, parse_decimal, rational_to_decimal};
+pub use tracked::{Tracked, TrackedField};
 pub use zero_test::{Decision, ZeroTest, insufficient_precision};
 
 use crate::error::{Error, Result};

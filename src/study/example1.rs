@@ -85,3 +85,51 @@ pub fn cluster_factor(
         &ZeroTest::rounding(&f, 1e6),
     )
 }
+
+/// The (4.13) scale `s = 1/√C6(0)` rounded to 128 bits and then taken as an **exact**
+/// rational, so that the whole Example-1 preprocessing can be run exactly over Q (the true s
+/// is irrational; this one differs from it by a relative 2^-128, far below every effect
+/// studied).
+pub fn exact_scale() -> Result<Rational> {
+    let c = shifted_charpoly()?;
+    let c6 = c.to_univariate(0).coeff(6).constant_term();
+    let s = Float::with_val(128, Float::with_val(128, &c6).sqrt_ref()).recip();
+    s.to_rational()
+        .ok_or_else(|| crate::error::Error::invalid("C6(0) is not positive"))
+}
+
+fn shifted_charpoly() -> Result<MultiPoly<RationalField>> {
+    let m = build_model(&Aircraft::paper(), ConstantSet::Paper, false)?;
+    let c = model_charpoly(&m)?.c;
+    let fi = c.vars().require("f_plus")?;
+    Ok(c.substitute_linear(fi, &RationalField.one(), &Rational::from((1, 230))))
+}
+
+/// Steps 1–2 exactly over Q, with the exact rational scale of [`exact_scale`]:
+/// `P(X, u) = s⁸·C(X/s, am, e, f + 1/230)`.
+///
+/// # Errors
+/// Only for internal failures (fixed inputs).
+pub fn scaled_polynomial_exact() -> Result<MultiPoly<RationalField>> {
+    let q = RationalField;
+    let c = shifted_charpoly()?;
+    let s = exact_scale()?;
+    let n = c.degree_in(0).unwrap_or(0) as u64;
+    Ok(c.substitute_linear(0, &q.div(&q.one(), &s), &q.zero())
+        .scale(&q.pow(&s, n)))
+}
+
+/// Steps 3–4 exactly over Q: [`scaled_polynomial_exact`] shifted to `centre`, with every
+/// term of absolute value below `drop_below` removed (`0` keeps everything).
+///
+/// # Errors
+/// As [`scaled_polynomial_exact`].
+pub fn cbar_exact(centre: &Rational, drop_below: f64) -> Result<MultiPoly<RationalField>> {
+    let q = RationalField;
+    let p = scaled_polynomial_exact()?;
+    let shifted = p.substitute_linear(0, &q.one(), centre);
+    if drop_below == 0.0 {
+        return Ok(shifted);
+    }
+    Ok(shifted.trim(&ZeroTest::absolute(Magnitude::from_f64(drop_below))))
+}

@@ -1,5 +1,8 @@
 //! Studies built on the algorithms: the paper's Example 1 pipeline and the reproduction of
 //! the paper (`reproduce`).
 
+pub mod cancellation;
 pub mod example1;
+pub mod ladder;
+pub mod problem_a;
 pub mod reproduce;

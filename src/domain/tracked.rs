@@ -1,0 +1,295 @@
+//! [`TrackedField`]: any real field, with a first-order running error estimate carried by
+//! every value — the instrument that measures cancellation *during* a computation.
+//!
+//! # What is tracked
+//!
+//! Each element is a [`Tracked`] value: the value computed by the inner field (bit for bit
+//! the value a plain run over the inner field computes — the tracking never changes an
+//! operation) and its **error scale** `s ≥ 0`, defined by the running error analysis of
+//! Wilkinson and Higham (*Accuracy and Stability of Numerical Algorithms*, §3.3) to first
+//! order in the unit roundoff `u`:
+//!
+//! | operation | error scale of the result `r` |
+//! |---|---|
+//! | input `x` (rounded) | `|x|` (0 when the input is exact) |
+//! | `a ± b` | `s_a + s_b + |r|` |
+//! | `a · b` | `s_a·|b| + |a|·s_b + |r|` |
+//! | `acc + a·b` (fused) | `s_acc + s_a·|b| + |a|·s_b + |r|` |
+//! | `1 / a` | `s_a / |a|² + |r|` |
+//! | `a^n` | `n·|a|^(n−1)·s_a + |r|` |
+//! | `√a` | `s_a / (2√a) + |r|` |
+//!
+//! so that `|computed − exact| ≲ u · s` (up to second-order terms in `u`): `u·s` is the
+//! **running error estimate** ([`TrackedField::error_estimate`]). The ratio `s / |r|` is how
+//! much the rounding errors of the intermediate results are amplified in `r`;
+//! [`TrackedField::cancellation_digits`] `= log10(s / |r|)` is the **cancellation** in
+//! decimal digits. For a single sum it lies between `log10(max |summand| / |sum|)` and
+//! `log10(Σ |summand| / |sum|)`: it is the accumulated form of the cancellation measure of
+//! Sasaki & Yamaguchi (ISSAC 1998) that MATH.md §4 asks for.
+//!
+//! Zero tests see the plain value (the error radius is zero, the tracking is only an
+//! observer), so every decision an algorithm takes is the one it takes over the inner field.
+//!
+//! ```
+//! use hensel_lab::domain::{F64Field, Ring, TrackedField};
+//! let t = TrackedField::new(F64Field);
+//! let a = t.from_f64_value(1.0 + 1e-12);
+//! let b = t.from_f64_value(1.0);
+//! let d = t.sub(&a, &b); // catastrophic cancellation: ~12 digits
+//! assert!((t.cancellation_digits(&d) - 12.0).abs() < 0.5);
+//! assert_eq!(d.value, (1.0 + 1e-12) - 1.0); // the plain f64 result, bit for bit
+//! ```
+
+use super::{ConvertExact, Field, Magnitude, RealField, Ring};
+use crate::algorithms::extended_hensel::SquareRoots;
+use crate::error::Result;
+use rug::Rational;
+use std::fmt;
+
+/// A value of the inner field with its first-order error scale (see the
+/// [module documentation](self)).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tracked<E> {
+    /// The value, exactly as the inner field computes it.
+    pub value: E,
+    /// The error scale `s`: `|value − exact| ≲ u·s` to first order.
+    pub scale: Magnitude,
+}
+
+/// A real field whose elements carry a running error estimate; see the
+/// [module documentation](self).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrackedField<F> {
+    inner: F,
+}
+
+impl<F: RealField> TrackedField<F> {
+    /// The inner field, instrumented.
+    pub fn new(inner: F) -> Self {
+        TrackedField { inner }
+    }
+
+    /// The inner field.
+    pub fn inner(&self) -> &F {
+        &self.inner
+    }
+
+    /// An exact input of the inner field (error scale zero).
+    pub fn exact(&self, value: F::Element) -> Tracked<F::Element> {
+        Tracked {
+            value,
+            scale: Magnitude::ZERO,
+        }
+    }
+
+    /// The image of an f64 (exact when the inner field has at least 53 bits).
+    ///
+    /// # Panics
+    /// For NaN or infinities.
+    pub fn from_f64_value(&self, x: f64) -> Tracked<F::Element> {
+        let q = Rational::from_f64(x).expect("a finite f64");
+        self.from_rational(&q)
+    }
+
+    /// The running error estimate `u · s` (first order; zero over exact fields).
+    pub fn error_estimate(&self, a: &Tracked<F::Element>) -> Magnitude {
+        self.inner.unit_roundoff() * a.scale
+    }
+
+    /// The cancellation `log10(s / |value|)` in decimal digits (0 for a value that suffered
+    /// none, `+∞` for a computed exact zero with a non-zero scale, 0 for an exact zero).
+    pub fn cancellation_digits(&self, a: &Tracked<F::Element>) -> f64 {
+        let m = self.inner.magnitude(&a.value);
+        if a.scale.is_zero() {
+            return 0.0;
+        }
+        if m.is_zero() {
+            return f64::INFINITY;
+        }
+        (a.scale.log10() - m.log10()).max(0.0)
+    }
+
+    fn mag(&self, a: &F::Element) -> Magnitude {
+        self.inner.magnitude(a)
+    }
+
+    fn wrap(&self, value: F::Element, propagated: Magnitude) -> Tracked<F::Element> {
+        // over an exact inner field u = 0, so the estimate is zero, but the scale still
+        // measures how much the result is amplified relative to its summands
+        let scale = propagated + self.mag(&value);
+        Tracked { value, scale }
+    }
+
+    fn input(&self, value: F::Element, exact: bool) -> Tracked<F::Element> {
+        let scale = if exact {
+            Magnitude::ZERO
+        } else {
+            self.mag(&value)
+        };
+        Tracked { value, scale }
+    }
+}
+
+impl<F: RealField> Ring for TrackedField<F> {
+    type Element = Tracked<F::Element>;
+
+    fn name(&self) -> String {
+        format!("tracked:{}", self.inner.name())
+    }
+    fn is_exact(&self) -> bool {
+        self.inner.is_exact()
+    }
+    fn unit_roundoff(&self) -> Magnitude {
+        self.inner.unit_roundoff()
+    }
+    fn zero(&self) -> Self::Element {
+        self.exact(self.inner.zero())
+    }
+    fn one(&self) -> Self::Element {
+        self.exact(self.inner.one())
+    }
+    fn from_i64(&self, n: i64) -> Self::Element {
+        let v = self.inner.from_i64(n);
+        let exact = self.inner.to_rational(&v).map(|q| q == n).unwrap_or(false);
+        self.input(v, exact)
+    }
+    fn from_rational(&self, q: &Rational) -> Self::Element {
+        let v = self.inner.from_rational(q);
+        let exact = self.inner.to_rational(&v).map(|r| r == *q).unwrap_or(false);
+        self.input(v, exact)
+    }
+    fn add(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
+        self.wrap(self.inner.add(&a.value, &b.value), a.scale + b.scale)
+    }
+    fn sub(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
+        self.wrap(self.inner.sub(&a.value, &b.value), a.scale + b.scale)
+    }
+    fn mul(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
+        let prop = a.scale * self.mag(&b.value) + self.mag(&a.value) * b.scale;
+        self.wrap(self.inner.mul(&a.value, &b.value), prop)
+    }
+    fn neg(&self, a: &Self::Element) -> Self::Element {
+        Tracked {
+            value: self.inner.neg(&a.value),
+            scale: a.scale,
+        }
+    }
+    fn add_assign(&self, a: &mut Self::Element, b: &Self::Element) {
+        self.inner.add_assign(&mut a.value, &b.value);
+        a.scale = a.scale + b.scale + self.mag(&a.value);
+    }
+    fn sub_assign(&self, a: &mut Self::Element, b: &Self::Element) {
+        self.inner.sub_assign(&mut a.value, &b.value);
+        a.scale = a.scale + b.scale + self.mag(&a.value);
+    }
+    fn mul_assign(&self, a: &mut Self::Element, b: &Self::Element) {
+        let prop = a.scale * self.mag(&b.value) + self.mag(&a.value) * b.scale;
+        self.inner.mul_assign(&mut a.value, &b.value);
+        a.scale = prop + self.mag(&a.value);
+    }
+    fn mul_add_assign(&self, acc: &mut Self::Element, a: &Self::Element, b: &Self::Element) {
+        let prop = acc.scale + a.scale * self.mag(&b.value) + self.mag(&a.value) * b.scale;
+        self.inner
+            .mul_add_assign(&mut acc.value, &a.value, &b.value);
+        acc.scale = prop + self.mag(&acc.value);
+    }
+    fn pow(&self, a: &Self::Element, n: u64) -> Self::Element {
+        if n == 0 {
+            return self.one();
+        }
+        let prop =
+            Magnitude::from_f64(n as f64) * self.mag(&a.value).powf((n - 1) as f64) * a.scale;
+        self.wrap(self.inner.pow(&a.value, n), prop)
+    }
+    fn is_zero(&self, a: &Self::Element) -> bool {
+        self.inner.is_zero(&a.value)
+    }
+    fn is_one(&self, a: &Self::Element) -> bool {
+        self.inner.is_one(&a.value)
+    }
+    fn eq_exact(&self, a: &Self::Element, b: &Self::Element) -> bool {
+        self.inner.eq_exact(&a.value, &b.value)
+    }
+    fn magnitude(&self, a: &Self::Element) -> Magnitude {
+        self.inner.magnitude(&a.value)
+    }
+    fn error_radius(&self, a: &Self::Element) -> Magnitude {
+        self.inner.error_radius(&a.value)
+    }
+    fn fmt_element(&self, a: &Self::Element, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.inner.fmt_element(&a.value, f)
+    }
+    fn is_negative_for_display(&self, a: &Self::Element) -> bool {
+        self.inner.is_negative_for_display(&a.value)
+    }
+    fn is_atomic_for_display(&self, a: &Self::Element) -> bool {
+        self.inner.is_atomic_for_display(&a.value)
+    }
+}
+
+impl<F: RealField> Field for TrackedField<F> {
+    fn try_inv(&self, a: &Self::Element) -> Result<Self::Element> {
+        let v = self.inner.try_inv(&a.value)?;
+        let m = self.mag(&a.value);
+        let prop = a.scale.div(m * m);
+        Ok(self.wrap(v, prop))
+    }
+    fn try_div(&self, a: &Self::Element, b: &Self::Element) -> Result<Self::Element> {
+        let v = self.inner.try_div(&a.value, &b.value)?;
+        // d(a/b) = da/b − a·db/b²  ⇒  s = s_a/|b| + |a/b|·s_b/|b|
+        let mb = self.mag(&b.value);
+        let prop = a.scale.div(mb) + self.mag(&v) * b.scale.div(mb);
+        Ok(self.wrap(v, prop))
+    }
+}
+
+impl<F: RealField> ConvertExact for TrackedField<F> {
+    fn to_rational_parts(&self, a: &Self::Element) -> Result<(Rational, Rational)> {
+        self.inner.to_rational_parts(&a.value)
+    }
+    fn from_rational_parts(&self, re: &Rational, im: &Rational) -> Result<Self::Element> {
+        let v = self.inner.from_rational_parts(re, im)?;
+        let exact = self
+            .inner
+            .to_rational(&v)
+            .map(|r| r == *re)
+            .unwrap_or(false);
+        Ok(self.input(v, exact))
+    }
+}
+
+impl<F: RealField> RealField for TrackedField<F> {
+    fn abs(&self, a: &Self::Element) -> Self::Element {
+        Tracked {
+            value: self.inner.abs(&a.value),
+            scale: a.scale,
+        }
+    }
+    fn lt(&self, a: &Self::Element, b: &Self::Element) -> bool {
+        self.inner.lt(&a.value, &b.value)
+    }
+    fn sign(&self, a: &Self::Element) -> i32 {
+        self.inner.sign(&a.value)
+    }
+    fn to_f64(&self, a: &Self::Element) -> f64 {
+        self.inner.to_f64(&a.value)
+    }
+    fn from_f64(&self, x: f64) -> Result<Self::Element> {
+        let v = self.inner.from_f64(x)?;
+        let exact = self.inner.to_f64(&v) == x;
+        Ok(self.input(v, exact))
+    }
+}
+
+impl<F: RealField + SquareRoots> SquareRoots for TrackedField<F> {
+    fn sqrt_checked(&self, a: &Self::Element) -> Option<Self::Element> {
+        let v = self.inner.sqrt_checked(&a.value)?;
+        let m = self.mag(&v);
+        let prop = if m.is_zero() {
+            Magnitude::ZERO
+        } else {
+            a.scale.div(Magnitude::from_f64(2.0) * m)
+        };
+        Some(self.wrap(v, prop))
+    }
+}

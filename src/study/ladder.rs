@@ -1,0 +1,784 @@
+//! The precision ladder: one pipeline stage, the same exact input, run over f64, MPFR at
+//! several precisions, ball arithmetic and exact Q, with every output coefficient compared
+//! against the exact (or highest-precision) run.
+//!
+//! # What is measured, per output coefficient and rung
+//!
+//! * **relative error** `|v − v_ref| / |v_ref|` against the reference rung (exact Q when it
+//!   is on the ladder and succeeds, otherwise the highest MPFR precision); for an exactly
+//!   zero reference value, `|v| / max |v_ref|` over the stage's outputs;
+//! * **digits lost** `log10(relative error / u)` (≥ 0), u the rung's unit roundoff: how much
+//!   worse than one rounding of the exact answer the computed value is;
+//! * **cancellation** `log10(s / |v|)` from the running error analysis of the computation
+//!   itself ([`TrackedField`]): the plain floating-point rungs run over `TrackedField<F>`,
+//!   which computes the same bits and carries the error scale `s`; `u·s` is the running error
+//!   estimate, reported relative to `|v|`;
+//! * **certified bound** (ball rungs): the radius of the output ball relative to its
+//!   midpoint, and whether the reference value really lies in the ball.
+//!
+//! The input of a stage is exact (rationals); each rung rounds it once into its field. So
+//! the error of a rung contains the rounding of the input data as well as the cancellation
+//! of the algorithm — which is what a user running the algorithm at that precision gets.
+//!
+//! Ball rungs that cannot decide a zero test or a division at their precision
+//! ([`Error::InsufficientPrecision`]) are retried with doubled precision (up to 8×); the
+//! precision that succeeded is reported.
+
+use crate::algorithms::extended_hensel::{SquareRoots, hensel_series};
+use crate::algorithms::hensel::split_cluster;
+use crate::algorithms::series_roots::taylor_root_newton;
+use crate::algorithms::sqf::paper_decompositions;
+use crate::domain::{
+    F64Field, Magnitude, MpfrField, RationalField, RealField, Ring, TrackedField, ZeroTest,
+};
+use crate::error::{Error, Result};
+use crate::matrix::Matrix;
+use crate::matrix::charpoly::charpoly_berkowitz;
+use crate::poly::{DensePoly, MultiPoly, MultiPolyRing, display_monomial};
+use rug::Rational;
+use serde::Serialize;
+use std::time::Instant;
+
+/// One rung of the ladder: a field and precision to run the stage in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rung {
+    /// Hardware doubles.
+    F64,
+    /// MPFR at this many bits.
+    Mpfr(u32),
+    /// Balls with f64 midpoints.
+    BallF64,
+    /// Balls with MPFR midpoints at this many bits.
+    Ball(u32),
+    /// Exact rationals.
+    Exact,
+}
+
+impl Rung {
+    /// The rungs the issue asks for: f64, MPFR 53/64/113/256/1024, balls at f64 and at
+    /// 53/113/256 bits, exact Q.
+    pub fn standard() -> Vec<Rung> {
+        vec![
+            Rung::F64,
+            Rung::Mpfr(53),
+            Rung::Mpfr(64),
+            Rung::Mpfr(113),
+            Rung::Mpfr(256),
+            Rung::Mpfr(1024),
+            Rung::BallF64,
+            Rung::Ball(53),
+            Rung::Ball(113),
+            Rung::Ball(256),
+            Rung::Exact,
+        ]
+    }
+
+    /// Parses `f64`, `mpfr:BITS` (or just `BITS`), `ball-f64`, `ball:BITS`, `q`.
+    ///
+    /// ```
+    /// use hensel_lab::study::ladder::Rung;
+    /// assert_eq!(Rung::parse("113").unwrap(), Rung::Mpfr(113));
+    /// assert_eq!(Rung::parse("ball:256").unwrap(), Rung::Ball(256));
+    /// assert!(Rung::parse("mpfr:x").is_err());
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] naming the text and the accepted forms.
+    pub fn parse(text: &str) -> Result<Rung> {
+        let t = text.trim().to_ascii_lowercase();
+        let bits = |s: &str| -> Result<u32> {
+            let b: u32 = s.parse().map_err(|_| {
+                Error::invalid(format!(
+                    "precision '{text}': expected f64, mpfr:BITS, BITS, ball-f64, ball:BITS or q"
+                ))
+            })?;
+            MpfrField::try_new(b)?;
+            Ok(b)
+        };
+        match t.as_str() {
+            "f64" => Ok(Rung::F64),
+            "ball-f64" => Ok(Rung::BallF64),
+            "q" | "exact" => Ok(Rung::Exact),
+            _ => {
+                if let Some(b) = t.strip_prefix("mpfr:") {
+                    Ok(Rung::Mpfr(bits(b)?))
+                } else if let Some(b) = t.strip_prefix("ball:") {
+                    Ok(Rung::Ball(bits(b)?))
+                } else {
+                    Ok(Rung::Mpfr(bits(&t)?))
+                }
+            }
+        }
+    }
+
+    /// A comma-separated list of rungs.
+    ///
+    /// # Errors
+    /// As [`Rung::parse`], or for an empty list.
+    pub fn parse_list(text: &str) -> Result<Vec<Rung>> {
+        let v = text
+            .split(',')
+            .filter(|s| !s.trim().is_empty())
+            .map(Rung::parse)
+            .collect::<Result<Vec<_>>>()?;
+        if v.is_empty() {
+            return Err(Error::invalid("empty list of precisions"));
+        }
+        Ok(v)
+    }
+
+    /// The name, as parsed by [`Rung::parse`].
+    pub fn name(&self) -> String {
+        match self {
+            Rung::F64 => "f64".into(),
+            Rung::Mpfr(b) => format!("mpfr:{b}"),
+            Rung::BallF64 => "ball-f64".into(),
+            Rung::Ball(b) => format!("ball:{b}"),
+            Rung::Exact => "q".into(),
+        }
+    }
+
+    /// The working precision in bits (0 for exact).
+    pub fn bits(&self) -> u32 {
+        match self {
+            Rung::F64 | Rung::BallF64 => 53,
+            Rung::Mpfr(b) | Rung::Ball(b) => *b,
+            Rung::Exact => 0,
+        }
+    }
+
+    fn rank(&self) -> (u32, u32) {
+        match self {
+            Rung::Exact => (2, 0),
+            Rung::Mpfr(b) => (1, *b),
+            Rung::F64 => (1, 53),
+            Rung::Ball(b) => (0, *b),
+            Rung::BallF64 => (0, 53),
+        }
+    }
+}
+
+/// A pipeline stage with its exact input.
+#[derive(Clone, Debug)]
+pub enum Stage {
+    /// `det(X·I − A)` of a matrix over Q[params]; outputs: every coefficient.
+    Charpoly {
+        /// The matrix (its ring's first variable is the characteristic variable).
+        matrix: Matrix<MultiPolyRing<RationalField>>,
+    },
+    /// The paper's approximate square-free decompositions (section 4.3) of a univariate
+    /// polynomial; outputs: per multiplicity, the centre, the tolerance ‖R‖∞ and the
+    /// cofactor's coefficients.
+    Squarefree {
+        /// The polynomial.
+        poly: DensePoly<RationalField>,
+    },
+    /// The cluster split (Hensel construction) of `f` at `centre` with multiplicity `m`, to
+    /// order `order`; outputs: the coefficients of both lifted factors.
+    Hensel {
+        /// F(X, params).
+        f: MultiPoly<RationalField>,
+        /// The main variable.
+        x: String,
+        /// The parameters.
+        params: Vec<String>,
+        /// The cluster centre (in X).
+        centre: Rational,
+        /// The cluster multiplicity.
+        multiplicity: usize,
+        /// The order k (total degree in the parameters).
+        order: u32,
+    },
+    /// The Hensel series (extended Hensel construction) of `f` at the origin, to `order`;
+    /// outputs: numerator and denominator coefficients of every term of every branch.
+    HenselSeries {
+        /// F(X, params).
+        f: MultiPoly<RationalField>,
+        /// The main variable.
+        x: String,
+        /// The parameters.
+        params: Vec<String>,
+        /// The order K (terms y_0..y_K).
+        order: usize,
+    },
+    /// The Taylor series root of `f` through `root` at `point`, to total degree `order`;
+    /// outputs: the series coefficients.
+    SeriesRoot {
+        /// F(X, params).
+        f: MultiPoly<RationalField>,
+        /// The main variable.
+        x: String,
+        /// The parameters.
+        params: Vec<String>,
+        /// The expansion point.
+        point: Vec<Rational>,
+        /// An approximation of the simple root ζ of F(X, point) (refined in every rung).
+        root: Rational,
+        /// The total degree.
+        order: u32,
+    },
+}
+
+impl Stage {
+    /// The stage's name: `charpoly`, `sqf`, `hensel`, `hensel-series`, `series-roots`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Stage::Charpoly { .. } => "charpoly",
+            Stage::Squarefree { .. } => "sqf",
+            Stage::Hensel { .. } => "hensel",
+            Stage::HenselSeries { .. } => "hensel-series",
+            Stage::SeriesRoot { .. } => "series-roots",
+        }
+    }
+}
+
+/// What every field on the ladder provides.
+pub trait LadderField: RealField + SquareRoots {}
+impl<F: RealField + SquareRoots> LadderField for F {}
+
+fn labelled_poly<F: Ring>(prefix: &str, p: &MultiPoly<F>, out: &mut Vec<(String, F::Element)>) {
+    let names: Vec<String> = p.vars().names().to_vec();
+    for (e, c) in p.terms() {
+        out.push((
+            format!("{prefix}{}", display_monomial(&names, e)),
+            c.clone(),
+        ));
+    }
+}
+
+/// Runs `stage` over `field` and returns its labelled output coefficients.
+///
+/// # Errors
+/// Whatever the stage's algorithm reports over this field (e.g.
+/// [`Error::InsufficientPrecision`] from a ball that straddles zero).
+pub fn stage_outputs<F: LadderField>(
+    stage: &Stage,
+    field: &F,
+) -> Result<Vec<(String, F::Element)>> {
+    let mut out = Vec::new();
+    match stage {
+        Stage::Charpoly { matrix } => {
+            let vars = matrix.ring().vars().clone();
+            let ring = MultiPolyRing::new(field.clone(), vars.clone());
+            let mut entries = Vec::with_capacity(matrix.entries().len());
+            for e in matrix.entries() {
+                entries.push(e.change_field(field)?);
+            }
+            let a = Matrix::new(ring, matrix.rows(), matrix.cols(), entries)?;
+            let cp = charpoly_berkowitz(&a)?;
+            let p = MultiPoly::from_univariate(0, &cp)?;
+            labelled_poly("", &p, &mut out);
+        }
+        Stage::Squarefree { poly } => {
+            let coeffs = poly
+                .coeffs()
+                .iter()
+                .map(|c| field.from_rational_parts(c, &Rational::new()))
+                .collect::<Result<Vec<_>>>()?;
+            let p = DensePoly::new(field.clone(), coeffs);
+            for d in paper_decompositions(&p)? {
+                let k = d.multiplicity;
+                out.push((format!("k={k}/centre"), d.centre.clone()));
+                let tol = d.remainder.coeffs().iter().fold(field.zero(), |m, c| {
+                    let a = field.abs(c);
+                    if field.lt(&m, &a) { a } else { m }
+                });
+                out.push((format!("k={k}/tolerance"), tol));
+                for (j, c) in d.cofactor.coeffs().iter().enumerate() {
+                    out.push((format!("k={k}/cofactor/X^{j}"), c.clone()));
+                }
+            }
+        }
+        Stage::Hensel {
+            f,
+            x,
+            params,
+            centre,
+            multiplicity,
+            order,
+        } => {
+            let ff = f.change_field(field)?;
+            let c = field.from_rational_parts(centre, &Rational::new())?;
+            let p: Vec<&str> = params.iter().map(String::as_str).collect();
+            let test = if field.is_exact() {
+                ZeroTest::EXACT
+            } else {
+                ZeroTest::rounding(field, 1e6)
+            };
+            let lift = split_cluster(&ff, x, &p, &c, *multiplicity, *order, false, &test)?;
+            for (i, g) in lift.factors.iter().enumerate() {
+                labelled_poly(&format!("G{}/", i + 1), g, &mut out);
+            }
+        }
+        Stage::HenselSeries {
+            f,
+            x,
+            params,
+            order,
+        } => {
+            if field.is_exact() {
+                return Err(Error::invalid(
+                    "not run over Q: the branches need square roots that are not rational; the reference is the highest MPFR precision",
+                ));
+            }
+            let ff = f.change_field(field)?;
+            let p: Vec<&str> = params.iter().map(String::as_str).collect();
+            let s = hensel_series(&ff, x, &p, *order)?;
+            for (bi, b) in s.branches.iter().enumerate() {
+                for t in &b.terms {
+                    labelled_poly(&format!("branch{bi}/y{}/num/", t.k), &t.numerator, &mut out);
+                    labelled_poly(
+                        &format!("branch{bi}/y{}/den/", t.k),
+                        &t.denominator,
+                        &mut out,
+                    );
+                }
+            }
+        }
+        Stage::SeriesRoot {
+            f,
+            x,
+            params,
+            point,
+            root,
+            order,
+        } => {
+            let ff = f.change_field(field)?;
+            let pt = point
+                .iter()
+                .map(|q| field.from_rational_parts(q, &Rational::new()))
+                .collect::<Result<Vec<_>>>()?;
+            let z = field.from_rational_parts(root, &Rational::new())?;
+            let p: Vec<&str> = params.iter().map(String::as_str).collect();
+            let r = taylor_root_newton(&ff, x, &p, &pt, &z, *order).map_err(|e| {
+                if field.is_exact() {
+                    Error::invalid("not run over Q: the root is not rational; the reference is the highest MPFR precision")
+                } else {
+                    e
+                }
+            })?;
+            labelled_poly("", &r.series.to_poly(), &mut out);
+        }
+    }
+    Ok(out)
+}
+
+/// One output coefficient of one rung, measured.
+#[derive(Clone, Debug, Serialize)]
+pub struct CoefficientError {
+    /// What the coefficient is (e.g. `G1/X^2*alpha_m0`).
+    pub label: String,
+    /// The computed value (17 significant digits; the ball midpoint for balls).
+    pub value: String,
+    /// The reference value (17 significant digits).
+    pub reference: String,
+    /// Relative error against the reference (see the module docs).
+    pub rel_error: f64,
+    /// `log10(rel_error / u)`, at least 0 (0 for exact rungs).
+    pub digits_lost: f64,
+    /// Cancellation `log10(s/|v|)` measured during the computation (plain float rungs).
+    pub cancellation_digits: Option<f64>,
+    /// The running error estimate `u·s / |v|` (plain float rungs).
+    pub error_estimate: Option<f64>,
+    /// The certified bound: ball radius / |midpoint| (ball rungs).
+    pub certified_bound: Option<f64>,
+    /// Whether the reference value lies in the ball (ball rungs with an exact reference).
+    pub bound_holds: Option<bool>,
+}
+
+/// One rung's run.
+#[derive(Clone, Debug, Serialize)]
+pub struct RungResult {
+    /// The rung, as parsed by [`Rung::parse`].
+    pub rung: String,
+    /// The precision asked for (bits; 0 = exact).
+    pub bits: u32,
+    /// The precision that succeeded (ball rungs may have doubled it).
+    pub bits_used: u32,
+    /// The unit roundoff at `bits_used`.
+    pub unit_roundoff: f64,
+    /// Wall time of the stage over this rung, in seconds.
+    pub seconds: f64,
+    /// `ok`, or why the rung failed.
+    pub status: String,
+    /// The measured coefficients (empty when the rung failed).
+    pub coefficients: Vec<CoefficientError>,
+    /// Reference labels this rung did not produce (a structural difference, e.g. a term
+    /// trimmed as negligible).
+    pub missing: Vec<String>,
+    /// Labels this rung produced that the reference does not have.
+    pub extra: Vec<String>,
+    /// Largest digits lost over the coefficients.
+    pub max_digits_lost: f64,
+    /// Median digits lost.
+    pub median_digits_lost: f64,
+    /// Largest cancellation measured (plain float rungs).
+    pub max_cancellation_digits: Option<f64>,
+    /// Normwise relative error `max |v − v_ref| / max |v_ref|`.
+    pub normwise_error: f64,
+}
+
+/// A whole ladder for one stage.
+#[derive(Clone, Debug, Serialize)]
+pub struct Ladder {
+    /// The stage's name.
+    pub stage: String,
+    /// What was computed, in words.
+    pub description: String,
+    /// The reference rung.
+    pub reference: String,
+    /// The number of reference outputs.
+    pub outputs: usize,
+    /// One result per rung, in the order asked.
+    pub rungs: Vec<RungResult>,
+}
+
+struct Raw {
+    label: String,
+    value: Rational,
+    radius: Magnitude,
+    scale: Option<Magnitude>,
+}
+
+struct RawRun {
+    rung: Rung,
+    bits_used: u32,
+    seconds: f64,
+    outcome: Result<Vec<Raw>>,
+}
+
+fn collect<F: LadderField>(
+    field: &F,
+    outs: Vec<(String, F::Element)>,
+    scale: impl Fn(&F::Element) -> Option<Magnitude>,
+) -> Result<Vec<Raw>> {
+    outs.into_iter()
+        .map(|(label, v)| {
+            Ok(Raw {
+                label,
+                value: field.to_rational(&v)?,
+                radius: field.error_radius(&v),
+                scale: scale(&v),
+            })
+        })
+        .collect()
+}
+
+fn run_tracked<F: LadderField>(stage: &Stage, inner: F) -> Result<Vec<Raw>> {
+    let t = TrackedField::new(inner);
+    let outs = stage_outputs(stage, &t)?;
+    collect(&t, outs, |v| Some(v.scale))
+}
+
+fn run_rung(stage: &Stage, rung: Rung) -> RawRun {
+    let start = Instant::now();
+    let mut bits_used = rung.bits();
+    let outcome = match rung {
+        Rung::F64 => run_tracked(stage, F64Field),
+        Rung::Mpfr(b) => MpfrField::try_new(b).and_then(|f| run_tracked(stage, f)),
+        Rung::Exact => {
+            stage_outputs(stage, &RationalField).and_then(|o| collect(&RationalField, o, |_| None))
+        }
+        Rung::BallF64 => ball_f64_run(stage),
+        Rung::Ball(b) => {
+            let r = ball_mpfr_run(stage, b);
+            r.map(|(raw, used)| {
+                bits_used = used;
+                raw
+            })
+        }
+    };
+    RawRun {
+        rung,
+        bits_used,
+        seconds: start.elapsed().as_secs_f64(),
+        outcome,
+    }
+}
+
+fn ball_f64_run(stage: &Stage) -> Result<Vec<Raw>> {
+    let f = crate::domain::BallF64Field;
+    stage_outputs(stage, &f).and_then(|o| collect(&f, o, |_| None))
+}
+
+fn ball_mpfr_run(stage: &Stage, bits: u32) -> Result<(Vec<Raw>, u32)> {
+    crate::domain::with_increasing_precision(bits, bits.saturating_mul(8), |f| {
+        stage_outputs(stage, &f).and_then(|o| collect(&f, o, |_| None))
+    })
+}
+
+fn sig(q: &Rational) -> String {
+    if *q.numer() == 0 {
+        return "0".into();
+    }
+    rug::Float::with_val(80, q).to_string_radix(10, Some(17))
+}
+
+/// Runs `stage` on every rung of `rungs` (independent runs, in parallel with rayon) and
+/// measures every output against the reference.
+///
+/// # Errors
+/// When no rung can serve as reference (every exact and MPFR rung failed or none was asked).
+pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<Ladder> {
+    use rayon::prelude::*;
+    let runs: Vec<RawRun> = rungs.par_iter().map(|&r| run_rung(stage, r)).collect();
+    let reference = runs
+        .iter()
+        .filter(|r| r.outcome.is_ok() && r.rung.rank().0 >= 1)
+        .max_by_key(|r| r.rung.rank())
+        .ok_or_else(|| {
+            let why: Vec<String> = runs
+                .iter()
+                .filter_map(|r| {
+                    r.outcome
+                        .as_ref()
+                        .err()
+                        .map(|e| format!("{}: {e}", r.rung.name()))
+                })
+                .collect();
+            Error::invalid(format!(
+                "no exact or MPFR rung succeeded to serve as the reference ({})",
+                if why.is_empty() {
+                    "none was asked for".to_string()
+                } else {
+                    why.join("; ")
+                }
+            ))
+        })?;
+    let ref_rung = reference.rung;
+    let ref_exact = ref_rung == Rung::Exact;
+    let ref_vals: Vec<&Raw> = reference
+        .outcome
+        .as_ref()
+        .map(|v| v.iter().collect())
+        .unwrap_or_default();
+    let ref_norm = ref_vals
+        .iter()
+        .map(|r| Magnitude::from_rational(&r.value))
+        .fold(Magnitude::ZERO, Magnitude::max);
+    let by_label: std::collections::HashMap<&str, &Raw> =
+        ref_vals.iter().map(|r| (r.label.as_str(), *r)).collect();
+    let mut results = Vec::with_capacity(runs.len());
+    for run in &runs {
+        let u = if run.rung == Rung::Exact {
+            0.0
+        } else {
+            Magnitude::pow2(-(run.bits_used as i64)).to_f64()
+        };
+        let mut res = RungResult {
+            rung: run.rung.name(),
+            bits: run.rung.bits(),
+            bits_used: run.bits_used,
+            unit_roundoff: u,
+            seconds: run.seconds,
+            status: "ok".into(),
+            coefficients: Vec::new(),
+            missing: Vec::new(),
+            extra: Vec::new(),
+            max_digits_lost: 0.0,
+            median_digits_lost: 0.0,
+            max_cancellation_digits: None,
+            normwise_error: 0.0,
+        };
+        let raws = match &run.outcome {
+            Ok(v) => v,
+            Err(e) => {
+                res.status = format!("failed: {e}");
+                results.push(res);
+                continue;
+            }
+        };
+        let own: std::collections::HashSet<&str> = raws.iter().map(|r| r.label.as_str()).collect();
+        res.missing = ref_vals
+            .iter()
+            .filter(|r| !own.contains(r.label.as_str()))
+            .map(|r| r.label.clone())
+            .collect();
+        let mut worst_abs = Magnitude::ZERO;
+        for raw in raws {
+            let Some(reference) = by_label.get(raw.label.as_str()) else {
+                res.extra.push(raw.label.clone());
+                continue;
+            };
+            let err = Magnitude::from_rational(&Rational::from(&raw.value - &reference.value));
+            worst_abs = worst_abs.max(err);
+            let ref_mag = Magnitude::from_rational(&reference.value);
+            let rel = if ref_mag.is_zero() {
+                if ref_norm.is_zero() {
+                    0.0
+                } else {
+                    err.div(ref_norm).to_f64()
+                }
+            } else {
+                err.div(ref_mag).to_f64()
+            };
+            let digits_lost = if u == 0.0 || rel == 0.0 {
+                0.0
+            } else {
+                (rel / u).log10().max(0.0)
+            };
+            let vmag = Magnitude::from_rational(&raw.value);
+            let (cancel, estimate) = match raw.scale {
+                Some(s) if !s.is_zero() => {
+                    let c = if vmag.is_zero() {
+                        f64::INFINITY
+                    } else {
+                        (s.log10() - vmag.log10()).max(0.0)
+                    };
+                    let est = if vmag.is_zero() {
+                        f64::INFINITY
+                    } else {
+                        (Magnitude::from_f64(u) * s).div(vmag).to_f64()
+                    };
+                    (Some(c), Some(est))
+                }
+                Some(_) => (Some(0.0), Some(0.0)),
+                None => (None, None),
+            };
+            let is_ball = matches!(run.rung, Rung::Ball(_) | Rung::BallF64);
+            let (bound, holds) = if is_ball {
+                let b = if vmag.is_zero() {
+                    if raw.radius.is_zero() {
+                        0.0
+                    } else {
+                        f64::INFINITY
+                    }
+                } else {
+                    raw.radius.div(vmag).to_f64()
+                };
+                let holds = ref_exact.then(|| match raw.radius.to_rational() {
+                    Some(r) => Rational::from(&raw.value - &reference.value).abs() <= r,
+                    None => true, // an infinite radius contains everything
+                });
+                (Some(b), holds)
+            } else {
+                (None, None)
+            };
+            res.coefficients.push(CoefficientError {
+                label: raw.label.clone(),
+                value: sig(&raw.value),
+                reference: sig(&reference.value),
+                rel_error: rel,
+                digits_lost,
+                cancellation_digits: cancel,
+                error_estimate: estimate,
+                certified_bound: bound,
+                bound_holds: holds,
+            });
+        }
+        let mut lost: Vec<f64> = res.coefficients.iter().map(|c| c.digits_lost).collect();
+        lost.sort_by(|a, b| a.total_cmp(b));
+        res.max_digits_lost = lost.last().copied().unwrap_or(0.0);
+        res.median_digits_lost = lost.get(lost.len() / 2).copied().unwrap_or(0.0);
+        res.max_cancellation_digits = res
+            .coefficients
+            .iter()
+            .filter_map(|c| c.cancellation_digits)
+            .filter(|c| c.is_finite())
+            .reduce(f64::max);
+        res.normwise_error = if ref_norm.is_zero() {
+            0.0
+        } else {
+            worst_abs.div(ref_norm).to_f64()
+        };
+        results.push(res);
+    }
+    Ok(Ladder {
+        stage: stage.name().into(),
+        description: description.into(),
+        reference: ref_rung.name(),
+        outputs: ref_vals.len(),
+        rungs: results,
+    })
+}
+
+impl Ladder {
+    /// The ladder as CSV: one row per (rung, coefficient), with a header.
+    pub fn to_csv(&self) -> String {
+        let opt = |x: Option<f64>| x.map(|v| format!("{v:.6e}")).unwrap_or_default();
+        let mut s = String::from(
+            "stage,rung,bits_used,label,value,reference,rel_error,digits_lost,cancellation_digits,error_estimate,certified_bound,bound_holds\n",
+        );
+        for r in &self.rungs {
+            for c in &r.coefficients {
+                s += &format!(
+                    "{},{},{},\"{}\",{},{},{:.6e},{:.3},{},{},{},{}\n",
+                    self.stage,
+                    r.rung,
+                    r.bits_used,
+                    c.label.replace('"', "'"),
+                    c.value,
+                    c.reference,
+                    c.rel_error,
+                    c.digits_lost,
+                    opt(c.cancellation_digits),
+                    opt(c.error_estimate),
+                    opt(c.certified_bound),
+                    c.bound_holds.map(|b| b.to_string()).unwrap_or_default()
+                );
+            }
+        }
+        s
+    }
+
+    /// The per-rung summary as a Markdown table.
+    pub fn to_markdown(&self) -> String {
+        let mut s = format!(
+            "**{}** — {} ({} outputs; reference: {})\n\n",
+            self.stage, self.description, self.outputs, self.reference
+        );
+        s += "| rung | bits used | time | normwise rel. error | max digits lost | median digits lost | max cancellation (digits) | max certified bound | bound holds | status |\n|---|---|---|---|---|---|---|---|---|---|\n";
+        for r in &self.rungs {
+            let cert = r
+                .coefficients
+                .iter()
+                .filter_map(|c| c.certified_bound)
+                .reduce(f64::max)
+                .map(|b| format!("{b:.2e}"))
+                .unwrap_or_else(|| "—".into());
+            let holds = {
+                let v: Vec<bool> = r
+                    .coefficients
+                    .iter()
+                    .filter_map(|c| c.bound_holds)
+                    .collect();
+                if v.is_empty() {
+                    "—".to_string()
+                } else {
+                    format!("{}/{}", v.iter().filter(|&&b| b).count(), v.len())
+                }
+            };
+            let status = if r.status == "ok" && r.missing.is_empty() && r.extra.is_empty() {
+                "ok".to_string()
+            } else if r.status == "ok" {
+                format!(
+                    "ok; {} missing, {} extra terms",
+                    r.missing.len(),
+                    r.extra.len()
+                )
+            } else {
+                r.status.replace('|', "/")
+            };
+            s += &format!(
+                "| {} | {} | {:.3} s | {:.2e} | {:.1} | {:.1} | {} | {} | {} | {} |\n",
+                r.rung,
+                if r.bits_used == 0 {
+                    "exact".to_string()
+                } else {
+                    r.bits_used.to_string()
+                },
+                r.seconds,
+                r.normwise_error,
+                r.max_digits_lost,
+                r.median_digits_lost,
+                r.max_cancellation_digits
+                    .map(|c| format!("{c:.1}"))
+                    .unwrap_or_else(|| "—".into()),
+                cert,
+                holds,
+                status
+            );
+        }
+        s
+    }
+}
