@@ -20,12 +20,16 @@
 //! | `√a` | `s_a / (2√a) + |r|` |
 //!
 //! so that `|computed − exact| ≲ u · s` (up to second-order terms in `u`): `u·s` is the
-//! **running error estimate** ([`TrackedField::error_estimate`]). The ratio `s / |r|` is how
-//! much the rounding errors of the intermediate results are amplified in `r`;
-//! [`TrackedField::cancellation_digits`] `= log10(s / |r|)` is the **cancellation** in
-//! decimal digits. For a single sum it lies between `log10(max |summand| / |sum|)` and
-//! `log10(Σ |summand| / |sum|)`: it is the accumulated form of the cancellation measure of
-//! Sasaki & Yamaguchi (ISSAC 1998) that MATH.md §4 asks for.
+//! **running error estimate** ([`TrackedField::error_estimate`]); it is zero for a value
+//! computed exactly from exact inputs.
+//!
+//! Beside it each value carries its **absolute-value computation** `a` (inputs `|x|`,
+//! `a(x ± y) = a_x + a_y`, `a(x·y) = a_x·a_y`, `a(1/x) = a_x/|x|²`, `a(√x) = √a_x`), and
+//! [`TrackedField::cancellation_digits`] `= log10(a / |r|)` is the **cancellation** in
+//! decimal digits, whether or not rounding happened. For a single sum it lies between
+//! `log10(max |summand| / |sum|)` and `log10(Σ |summand| / |sum|)`: it is the accumulated
+//! form of the cancellation measure of Sasaki & Yamaguchi (ISSAC 1998) that MATH.md §4 asks
+//! for.
 //!
 //! Zero tests see the plain value (the error radius is zero, the tracking is only an
 //! observer), so every decision an algorithm takes is the one it takes over the inner field.
@@ -54,6 +58,10 @@ pub struct Tracked<E> {
     pub value: E,
     /// The error scale `s`: `|value − exact| ≲ u·s` to first order.
     pub scale: Magnitude,
+    /// The absolute-value computation `a`: the same computation with every input replaced
+    /// by its absolute value and every subtraction by an addition; `log10(a / |value|)` is
+    /// the cancellation.
+    pub abs: Magnitude,
 }
 
 /// A real field whose elements carry a running error estimate; see the
@@ -76,9 +84,11 @@ impl<F: RealField> TrackedField<F> {
 
     /// An exact input of the inner field (error scale zero).
     pub fn exact(&self, value: F::Element) -> Tracked<F::Element> {
+        let abs = self.inner.magnitude(&value);
         Tracked {
             value,
             scale: Magnitude::ZERO,
+            abs,
         }
     }
 
@@ -96,37 +106,48 @@ impl<F: RealField> TrackedField<F> {
         self.inner.unit_roundoff() * a.scale
     }
 
-    /// The cancellation `log10(s / |value|)` in decimal digits (0 for a value that suffered
-    /// none, `+∞` for a computed exact zero with a non-zero scale, 0 for an exact zero).
+    /// The cancellation `log10(a / |value|)` in decimal digits, `a` the absolute-value
+    /// computation (0 for a value that suffered none, `+∞` for a computed zero from
+    /// non-zero summands, 0 for an exact zero input).
     pub fn cancellation_digits(&self, a: &Tracked<F::Element>) -> f64 {
         let m = self.inner.magnitude(&a.value);
-        if a.scale.is_zero() {
+        if a.abs.is_zero() {
             return 0.0;
         }
         if m.is_zero() {
             return f64::INFINITY;
         }
-        (a.scale.log10() - m.log10()).max(0.0)
+        (a.abs.log10() - m.log10()).max(0.0)
     }
 
     fn mag(&self, a: &F::Element) -> Magnitude {
         self.inner.magnitude(a)
     }
 
-    fn wrap(&self, value: F::Element, propagated: Magnitude) -> Tracked<F::Element> {
-        // over an exact inner field u = 0, so the estimate is zero, but the scale still
-        // measures how much the result is amplified relative to its summands
-        let scale = propagated + self.mag(&value);
-        Tracked { value, scale }
+    /// A computed value: `propagated` input errors plus this operation's rounding (none when
+    /// the inner field is exact).
+    fn wrap(
+        &self,
+        value: F::Element,
+        propagated: Magnitude,
+        abs: Magnitude,
+    ) -> Tracked<F::Element> {
+        let scale = if self.inner.is_exact() {
+            Magnitude::ZERO
+        } else {
+            propagated + self.mag(&value)
+        };
+        Tracked { value, scale, abs }
     }
 
     fn input(&self, value: F::Element, exact: bool) -> Tracked<F::Element> {
-        let scale = if exact {
-            Magnitude::ZERO
-        } else {
-            self.mag(&value)
-        };
-        Tracked { value, scale }
+        let m = self.mag(&value);
+        let scale = if exact { Magnitude::ZERO } else { m };
+        Tracked {
+            value,
+            scale,
+            abs: m,
+        }
     }
 }
 
@@ -159,39 +180,45 @@ impl<F: RealField> Ring for TrackedField<F> {
         self.input(v, exact)
     }
     fn add(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
-        self.wrap(self.inner.add(&a.value, &b.value), a.scale + b.scale)
+        self.wrap(
+            self.inner.add(&a.value, &b.value),
+            a.scale + b.scale,
+            a.abs + b.abs,
+        )
     }
     fn sub(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
-        self.wrap(self.inner.sub(&a.value, &b.value), a.scale + b.scale)
+        self.wrap(
+            self.inner.sub(&a.value, &b.value),
+            a.scale + b.scale,
+            a.abs + b.abs,
+        )
     }
     fn mul(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
         let prop = a.scale * self.mag(&b.value) + self.mag(&a.value) * b.scale;
-        self.wrap(self.inner.mul(&a.value, &b.value), prop)
+        self.wrap(self.inner.mul(&a.value, &b.value), prop, a.abs * b.abs)
     }
     fn neg(&self, a: &Self::Element) -> Self::Element {
         Tracked {
             value: self.inner.neg(&a.value),
             scale: a.scale,
+            abs: a.abs,
         }
     }
     fn add_assign(&self, a: &mut Self::Element, b: &Self::Element) {
-        self.inner.add_assign(&mut a.value, &b.value);
-        a.scale = a.scale + b.scale + self.mag(&a.value);
+        *a = self.add(a, b);
     }
     fn sub_assign(&self, a: &mut Self::Element, b: &Self::Element) {
-        self.inner.sub_assign(&mut a.value, &b.value);
-        a.scale = a.scale + b.scale + self.mag(&a.value);
+        *a = self.sub(a, b);
     }
     fn mul_assign(&self, a: &mut Self::Element, b: &Self::Element) {
-        let prop = a.scale * self.mag(&b.value) + self.mag(&a.value) * b.scale;
-        self.inner.mul_assign(&mut a.value, &b.value);
-        a.scale = prop + self.mag(&a.value);
+        *a = self.mul(a, b);
     }
     fn mul_add_assign(&self, acc: &mut Self::Element, a: &Self::Element, b: &Self::Element) {
         let prop = acc.scale + a.scale * self.mag(&b.value) + self.mag(&a.value) * b.scale;
-        self.inner
-            .mul_add_assign(&mut acc.value, &a.value, &b.value);
-        acc.scale = prop + self.mag(&acc.value);
+        let abs = acc.abs + a.abs * b.abs;
+        let mut v = acc.value.clone();
+        self.inner.mul_add_assign(&mut v, &a.value, &b.value);
+        *acc = self.wrap(v, prop, abs);
     }
     fn pow(&self, a: &Self::Element, n: u64) -> Self::Element {
         if n == 0 {
@@ -199,7 +226,7 @@ impl<F: RealField> Ring for TrackedField<F> {
         }
         let prop =
             Magnitude::from_f64(n as f64) * self.mag(&a.value).powf((n - 1) as f64) * a.scale;
-        self.wrap(self.inner.pow(&a.value, n), prop)
+        self.wrap(self.inner.pow(&a.value, n), prop, a.abs.powf(n as f64))
     }
     fn is_zero(&self, a: &Self::Element) -> bool {
         self.inner.is_zero(&a.value)
@@ -232,14 +259,14 @@ impl<F: RealField> Field for TrackedField<F> {
         let v = self.inner.try_inv(&a.value)?;
         let m = self.mag(&a.value);
         let prop = a.scale.div(m * m);
-        Ok(self.wrap(v, prop))
+        Ok(self.wrap(v, prop, a.abs.div(m * m)))
     }
     fn try_div(&self, a: &Self::Element, b: &Self::Element) -> Result<Self::Element> {
         let v = self.inner.try_div(&a.value, &b.value)?;
         // d(a/b) = da/b − a·db/b²  ⇒  s = s_a/|b| + |a/b|·s_b/|b|
         let mb = self.mag(&b.value);
         let prop = a.scale.div(mb) + self.mag(&v) * b.scale.div(mb);
-        Ok(self.wrap(v, prop))
+        Ok(self.wrap(v, prop, a.abs * b.abs.div(mb * mb)))
     }
 }
 
@@ -263,6 +290,7 @@ impl<F: RealField> RealField for TrackedField<F> {
         Tracked {
             value: self.inner.abs(&a.value),
             scale: a.scale,
+            abs: a.abs,
         }
     }
     fn lt(&self, a: &Self::Element, b: &Self::Element) -> bool {
@@ -290,6 +318,6 @@ impl<F: RealField + SquareRoots> SquareRoots for TrackedField<F> {
         } else {
             a.scale.div(Magnitude::from_f64(2.0) * m)
         };
-        Some(self.wrap(v, prop))
+        Some(self.wrap(v, prop, a.abs.sqrt()))
     }
 }

@@ -5,14 +5,17 @@
 //! # What is measured, per output coefficient and rung
 //!
 //! * **relative error** `|v − v_ref| / |v_ref|` against the reference rung (exact Q when it
-//!   is on the ladder and succeeds, otherwise the highest MPFR precision); for an exactly
-//!   zero reference value, `|v| / max |v_ref|` over the stage's outputs;
+//!   is on the ladder and succeeds, otherwise the highest MPFR precision); for a reference
+//!   value that is zero — exactly, or within the reference's own running error estimate (a
+//!   mathematically zero coefficient computed as rounding residue) — the error is taken
+//!   relative to the largest reference value of its group (the label up to its last `/`:
+//!   one factor, one term of a branch);
 //! * **digits lost** `log10(relative error / u)` (≥ 0), u the rung's unit roundoff: how much
 //!   worse than one rounding of the exact answer the computed value is;
-//! * **cancellation** `log10(s / |v|)` from the running error analysis of the computation
-//!   itself ([`TrackedField`]): the plain floating-point rungs run over `TrackedField<F>`,
-//!   which computes the same bits and carries the error scale `s`; `u·s` is the running error
-//!   estimate, reported relative to `|v|`;
+//! * **cancellation** `log10(a / |v|)` measured during the computation itself
+//!   ([`TrackedField`]): the plain floating-point rungs run over `TrackedField<F>`, which
+//!   computes the same bits and carries the absolute-value computation `a` and the running
+//!   error scale `s`; the **running error estimate** `u·s` is reported relative to `|v|`;
 //! * **certified bound** (ball rungs): the radius of the output ball relative to its
 //!   midpoint, and whether the reference value really lies in the ball.
 //!
@@ -376,13 +379,14 @@ pub struct CoefficientError {
     pub rel_error: f64,
     /// `log10(rel_error / u)`, at least 0 (0 for exact rungs).
     pub digits_lost: f64,
-    /// Cancellation `log10(s/|v|)` measured during the computation (plain float rungs).
+    /// Cancellation `log10(a/|v|)` measured during the computation (plain float rungs).
     pub cancellation_digits: Option<f64>,
     /// The running error estimate `u·s / |v|` (plain float rungs).
     pub error_estimate: Option<f64>,
     /// The certified bound: ball radius / |midpoint| (ball rungs).
     pub certified_bound: Option<f64>,
-    /// Whether the reference value lies in the ball (ball rungs with an exact reference).
+    /// Whether the reference value lies in the ball (ball rungs, when the reference is exact
+    /// or has at least four times the ball's precision).
     pub bound_holds: Option<bool>,
 }
 
@@ -437,7 +441,8 @@ struct Raw {
     label: String,
     value: Rational,
     radius: Magnitude,
-    scale: Option<Magnitude>,
+    /// (running error scale s, absolute-value computation a) of tracked runs
+    scale: Option<(Magnitude, Magnitude)>,
 }
 
 struct RawRun {
@@ -450,7 +455,7 @@ struct RawRun {
 fn collect<F: LadderField>(
     field: &F,
     outs: Vec<(String, F::Element)>,
-    scale: impl Fn(&F::Element) -> Option<Magnitude>,
+    scale: impl Fn(&F::Element) -> Option<(Magnitude, Magnitude)>,
 ) -> Result<Vec<Raw>> {
     outs.into_iter()
         .map(|(label, v)| {
@@ -467,7 +472,7 @@ fn collect<F: LadderField>(
 fn run_tracked<F: LadderField>(stage: &Stage, inner: F) -> Result<Vec<Raw>> {
     let t = TrackedField::new(inner);
     let outs = stage_outputs(stage, &t)?;
-    collect(&t, outs, |v| Some(v.scale))
+    collect(&t, outs, |v| Some((v.scale, v.abs)))
 }
 
 fn run_rung(stage: &Stage, rung: Rung) -> RawRun {
@@ -505,6 +510,11 @@ fn ball_mpfr_run(stage: &Stage, bits: u32) -> Result<(Vec<Raw>, u32)> {
     crate::domain::with_increasing_precision(bits, bits.saturating_mul(8), |f| {
         stage_outputs(stage, &f).and_then(|o| collect(&f, o, |_| None))
     })
+}
+
+/// The group of a label: everything before its last `/` (a factor, a branch term).
+fn group_of(label: &str) -> &str {
+    label.rsplit_once('/').map_or("", |(g, _)| g)
 }
 
 fn sig(q: &Rational) -> String {
@@ -556,6 +566,26 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
         .iter()
         .map(|r| Magnitude::from_rational(&r.value))
         .fold(Magnitude::ZERO, Magnitude::max);
+    // a reference value that is zero within its own accuracy (a mathematically zero
+    // coefficient computed as rounding residue) is measured against its group's norm
+    let reference_bits = reference.bits_used;
+    let ref_u = Magnitude::pow2(-(reference_bits as i64));
+    let ref_is_zero = |r: &Raw| {
+        r.value == 0
+            || (!ref_exact
+                && r.scale
+                    .is_some_and(|(s, _)| Magnitude::from_rational(&r.value) <= ref_u * s))
+    };
+    let mut group_norms: std::collections::HashMap<&str, Magnitude> =
+        std::collections::HashMap::new();
+    for r in &ref_vals {
+        if !ref_is_zero(r) {
+            let g = group_norms
+                .entry(group_of(&r.label))
+                .or_insert(Magnitude::ZERO);
+            *g = g.max(Magnitude::from_rational(&r.value));
+        }
+    }
     let by_label: std::collections::HashMap<&str, &Raw> =
         ref_vals.iter().map(|r| (r.label.as_str(), *r)).collect();
     let mut results = Vec::with_capacity(runs.len());
@@ -603,11 +633,15 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
             let err = Magnitude::from_rational(&Rational::from(&raw.value - &reference.value));
             worst_abs = worst_abs.max(err);
             let ref_mag = Magnitude::from_rational(&reference.value);
-            let rel = if ref_mag.is_zero() {
-                if ref_norm.is_zero() {
-                    0.0
+            let rel = if ref_is_zero(reference) {
+                let norm = group_norms
+                    .get(group_of(&raw.label))
+                    .copied()
+                    .unwrap_or(ref_norm);
+                if norm.is_zero() {
+                    if err.is_zero() { 0.0 } else { f64::INFINITY }
                 } else {
-                    err.div(ref_norm).to_f64()
+                    err.div(norm).to_f64()
                 }
             } else {
                 err.div(ref_mag).to_f64()
@@ -619,20 +653,20 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
             };
             let vmag = Magnitude::from_rational(&raw.value);
             let (cancel, estimate) = match raw.scale {
-                Some(s) if !s.is_zero() => {
-                    let c = if vmag.is_zero() {
-                        f64::INFINITY
-                    } else {
-                        (s.log10() - vmag.log10()).max(0.0)
+                Some((s, a)) => {
+                    let ratio = |x: Magnitude| {
+                        if x.is_zero() {
+                            0.0
+                        } else if vmag.is_zero() {
+                            f64::INFINITY
+                        } else {
+                            x.div(vmag).to_f64()
+                        }
                     };
-                    let est = if vmag.is_zero() {
-                        f64::INFINITY
-                    } else {
-                        (Magnitude::from_f64(u) * s).div(vmag).to_f64()
-                    };
-                    (Some(c), Some(est))
+                    let c = ratio(a);
+                    let c = if c > 0.0 { c.log10().max(0.0) } else { 0.0 };
+                    (Some(c), Some(ratio(Magnitude::from_f64(u) * s)))
                 }
-                Some(_) => (Some(0.0), Some(0.0)),
                 None => (None, None),
             };
             let is_ball = matches!(run.rung, Rung::Ball(_) | Rung::BallF64);
@@ -646,7 +680,10 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
                 } else {
                     raw.radius.div(vmag).to_f64()
                 };
-                let holds = ref_exact.then(|| match raw.radius.to_rational() {
+                // checked against an exact reference, or one with at least 4× the bits
+                // (whose own error is then far below the ball's radius)
+                let checkable = ref_exact || reference_bits >= 4 * run.bits_used;
+                let holds = checkable.then(|| match raw.radius.to_rational() {
                     Some(r) => Rational::from(&raw.value - &reference.value).abs() <= r,
                     None => true, // an infinite radius contains everything
                 });
