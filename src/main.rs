@@ -108,6 +108,9 @@ enum Command {
         /// Also print the report's JSON on stdout.
         #[arg(long)]
         json: bool,
+        /// Smaller studies (lower orders, four rungs, a coarse root locus): for tests.
+        #[arg(long, hide = true)]
+        quick: bool,
     },
     /// Multivariate Hensel construction: lift F(X, 0) = G1···Gr (given, or a cluster split
     /// X^m · cofactor) to F ≡ G1(k)···Gr(k) modulo the parameters' degree k + 1.
@@ -429,23 +432,42 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
             let (out, value) = cli::series_command(&args)?;
             Ok((out, value, json))
         }
-        Command::Reproduce { out, json } => {
+        Command::Reproduce { out, json, quick } => {
+            use hensel_lab::study::{reproduce, studies};
             let started = std::time::Instant::now();
+            let total = 8u64;
+            let bar = progress_bar(total);
+            let report = |done: u64, title: &str| {
+                let msg = format!("{title} ({:.1} s)", started.elapsed().as_secs_f64());
+                match &bar {
+                    Some(b) => {
+                        b.set_position(done);
+                        b.set_message(msg);
+                    }
+                    None => eprintln!("[{}/{total}] {msg}", done + 1),
+                }
+            };
             let items =
-                hensel_lab::study::reproduce::reproduce_items(&mut |step, total, title| {
-                    eprintln!(
-                        "[{step}/{total}] {title} ({:.1} s)",
-                        started.elapsed().as_secs_f64()
-                    );
-                })?;
-            hensel_lab::study::reproduce::write_report(&out, &items)?;
+                reproduce::reproduce_items(&mut |step, _, title| report(step as u64 - 1, title))?;
+            let opts = if quick {
+                studies::StudyOptions::quick()
+            } else {
+                studies::StudyOptions::default()
+            };
+            let st =
+                studies::run_studies(&opts, &mut |step, _, title| report(3 + step as u64, title))?;
+            if let Some(b) = &bar {
+                b.finish_and_clear();
+            }
+            reproduce::write_report(&out, &items, Some(&st))?;
             let count = |s: &str| items.iter().filter(|i| i.status == s).count();
             let text = format!(
-                "{} items: {} reproduced, {} misprint, {} differs; report in {}/report.md and report.json ({:.1} s)",
+                "{} items: {} reproduced, {} misprint, {} differs; precision ladders of {} stages, problem A, root locus; report in {}/report.md and report.json ({:.1} s)",
                 items.len(),
                 count("reproduced"),
                 count("misprint"),
                 count("differs"),
+                st.ladders.len(),
                 out.display(),
                 started.elapsed().as_secs_f64()
             );
@@ -730,4 +752,19 @@ fn main() -> ExitCode {
             ExitCode::from(cli::exit_code(&e) as u8)
         }
     }
+}
+
+/// A progress bar on stderr when it is a terminal (`None` otherwise: plain lines instead).
+fn progress_bar(total: u64) -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    if !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new(total);
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {elapsed_precise} {msg}")
+    {
+        bar.set_style(style);
+    }
+    Some(bar)
 }

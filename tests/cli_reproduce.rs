@@ -12,7 +12,7 @@ fn reproduce_writes_the_report() {
     let run = |dir: &std::path::Path| {
         Command::cargo_bin("hensel-lab")
             .unwrap()
-            .args(["reproduce", "--out", dir.to_str().unwrap()])
+            .args(["reproduce", "--quick", "--out", dir.to_str().unwrap()])
             .output()
             .unwrap()
     };
@@ -45,6 +45,39 @@ fn reproduce_writes_the_report() {
             .unwrap()
             .contains("| 4.1/C(X,0.001,0,0)/X^3 | 1.491 |")
     );
+    // the studies: one ladder per stage with the measured keys, problem A, plots, CSV
+    let ladders = json["ladders"].as_array().unwrap();
+    let stages: Vec<&str> = ladders
+        .iter()
+        .map(|l| l["stage"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        stages,
+        ["charpoly", "sqf", "hensel", "hensel-series", "series-roots"]
+    );
+    for l in ladders {
+        for r in l["rungs"].as_array().unwrap() {
+            for k in [
+                "rung",
+                "bits_used",
+                "status",
+                "max_digits_lost",
+                "normwise_error",
+            ] {
+                assert!(!r[k].is_null(), "{k} missing in {r}");
+            }
+        }
+    }
+    assert!(json["problem_a"]["terms"].as_array().unwrap().len() >= 15);
+    for p in json["plots"].as_array().unwrap() {
+        let svg = std::fs::read_to_string(out.join(p.as_str().unwrap())).unwrap();
+        assert!(svg.starts_with("<svg"), "{p}");
+    }
+    let csv = std::fs::read_to_string(out.join("ladder/hensel.csv")).unwrap();
+    assert!(csv.starts_with("stage,rung,bits_used,label,value,reference,rel_error,digits_lost"));
+    assert!(csv.lines().count() > 50);
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("## Precision ladder") && md.contains("## Problem A"));
     // a second run replaces the previous report
     assert!(run(&out).status.success());
     // a directory that is not a report is never overwritten

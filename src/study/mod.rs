@@ -4,5 +4,8 @@
 pub mod cancellation;
 pub mod example1;
 pub mod ladder;
+pub mod plots;
 pub mod problem_a;
 pub mod reproduce;
+pub mod root_locus;
+pub mod studies;

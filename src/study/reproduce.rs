@@ -5,6 +5,7 @@
 //! (`reproduced` — agrees to the printed digits; `differs` — does not, with the reason;
 //! `misprint` — the printed value is wrong and the item says what is right) and a note.
 
+use super::studies::Studies;
 use crate::algorithms::roots::roots_exact;
 use crate::algorithms::series_roots::taylor_root_newton;
 use crate::domain::{Magnitude, MpfrField, RationalField, Ring};
@@ -522,7 +523,7 @@ pub fn render_markdown(items: &[Item]) -> String {
 ///
 /// # Errors
 /// [`Error::InvalidInput`] when `dir` exists and is not a previous report; [`Error::Io`].
-pub fn write_report(dir: &Path, items: &[Item]) -> Result<()> {
+pub fn write_report(dir: &Path, items: &[Item], studies: Option<&Studies>) -> Result<()> {
     let io = |path: &Path| {
         let path = path.to_path_buf();
         move |source| Error::Io { path, source }
@@ -547,14 +548,10 @@ pub fn write_report(dir: &Path, items: &[Item]) -> Result<()> {
         std::fs::remove_dir_all(&tmp).map_err(io(&tmp))?;
     }
     std::fs::create_dir(&tmp).map_err(io(&tmp))?;
-    std::fs::write(tmp.join("report.md"), render_markdown(items)).map_err(io(&tmp))?;
-    let json = serde_json::json!({ "items": items, "generator": format!("hensel-lab {}", env!("CARGO_PKG_VERSION")) });
-    std::fs::write(
-        tmp.join("report.json"),
-        serde_json::to_string_pretty(&json).unwrap_or_default(),
-    )
-    .map_err(io(&tmp))?;
-    std::fs::write(tmp.join(MARKER), "hensel-lab report directory\n").map_err(io(&tmp))?;
+    if let Err(e) = fill_report(&tmp, items, studies) {
+        let _ = std::fs::remove_dir_all(&tmp);
+        return Err(e);
+    }
     if dir.exists() {
         let old = parent.join(format!(".{name}.old-{}", std::process::id()));
         std::fs::rename(dir, &old).map_err(io(dir))?;
@@ -563,6 +560,50 @@ pub fn write_report(dir: &Path, items: &[Item]) -> Result<()> {
     } else {
         std::fs::rename(&tmp, dir).map_err(io(dir))?;
     }
+    Ok(())
+}
+
+/// Writes the report's files into the (fresh, temporary) directory `tmp`.
+fn fill_report(tmp: &Path, items: &[Item], studies: Option<&Studies>) -> Result<()> {
+    let io = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| Error::Io { path, source }
+    };
+    let mut md = render_markdown(items);
+    let mut json = serde_json::json!({ "items": items, "generator": format!("hensel-lab {}", env!("CARGO_PKG_VERSION")) });
+    if let Some(st) = studies {
+        md += &super::studies::render_markdown(st);
+        let ladder_dir = tmp.join("ladder");
+        std::fs::create_dir(&ladder_dir).map_err(io(&ladder_dir))?;
+        let mut summaries = Vec::new();
+        for l in &st.ladders {
+            let csv = ladder_dir.join(format!("{}.csv", l.stage));
+            std::fs::write(&csv, l.to_csv()).map_err(io(&csv))?;
+            let js = ladder_dir.join(format!("{}.json", l.stage));
+            std::fs::write(&js, serde_json::to_string_pretty(l).unwrap_or_default())
+                .map_err(io(&js))?;
+            let mut summary = serde_json::to_value(l).unwrap_or_default();
+            if let Some(rungs) = summary["rungs"].as_array_mut() {
+                for r in rungs {
+                    r.as_object_mut().map(|o| o.remove("coefficients"));
+                }
+            }
+            summaries.push(summary);
+        }
+        super::studies::write_plots(tmp, st)?;
+        json["ladders"] = serde_json::Value::Array(summaries);
+        json["hensel_by_order"] = serde_json::to_value(&st.hensel_by_order).unwrap_or_default();
+        json["problem_a"] = serde_json::to_value(&st.problem_a).unwrap_or_default();
+        json["root_locus"] = serde_json::to_value(&st.root_locus).unwrap_or_default();
+        json["plots"] = serde_json::to_value(super::studies::PLOTS).unwrap_or_default();
+    }
+    std::fs::write(tmp.join("report.md"), md).map_err(io(tmp))?;
+    std::fs::write(
+        tmp.join("report.json"),
+        serde_json::to_string_pretty(&json).unwrap_or_default(),
+    )
+    .map_err(io(tmp))?;
+    std::fs::write(tmp.join(MARKER), "hensel-lab report directory\n").map_err(io(tmp))?;
     Ok(())
 }
 

@@ -1,0 +1,377 @@
+//! The studies of the `reproduce` report beyond the paper's printed numbers: the precision
+//! ladder of every pipeline stage, problem A, problem B, the root locus, and their plots.
+
+use super::cancellation::paper_stages;
+use super::ladder::{Ladder, Rung, run_ladder};
+use super::plots::{Series, line_chart, scatter_chart};
+use super::problem_a::{ProblemA, Structure, problem_a};
+use super::root_locus::{RootLocus, grid, root_locus};
+use crate::error::{Error, Result};
+use rug::Rational;
+use serde::Serialize;
+use std::path::Path;
+
+/// Options of [`run_studies`].
+#[derive(Clone, Debug)]
+pub struct StudyOptions {
+    /// Order of the Hensel construction and the Hensel series in the ladder.
+    pub ladder_order: u32,
+    /// Order of the per-order Hensel ladder (digits lost against k).
+    pub by_order: u32,
+    /// Rungs of the ladders.
+    pub rungs: Vec<Rung>,
+    /// Grid points of the root locus.
+    pub locus_points: u32,
+}
+
+impl Default for StudyOptions {
+    fn default() -> Self {
+        StudyOptions {
+            ladder_order: 4,
+            by_order: 8,
+            rungs: Rung::standard(),
+            locus_points: 60,
+        }
+    }
+}
+
+impl StudyOptions {
+    /// Small settings for tests (the same code paths, fewer and cheaper runs).
+    pub fn quick() -> Self {
+        StudyOptions {
+            ladder_order: 2,
+            by_order: 3,
+            rungs: vec![Rung::F64, Rung::Mpfr(113), Rung::Ball(53), Rung::Exact],
+            locus_points: 6,
+        }
+    }
+}
+
+/// Digits lost per order k of the Hensel construction, for one rung.
+#[derive(Clone, Debug, Serialize)]
+pub struct OrderProfile {
+    /// The rung.
+    pub rung: String,
+    /// Per order k = 0..K: the largest digits lost over the coefficients of u-degree k.
+    pub max_digits_lost: Vec<f64>,
+    /// Per order k: the largest cancellation (plain float rungs).
+    pub max_cancellation: Vec<Option<f64>>,
+    /// Per order k: the largest certified relative bound (ball rungs).
+    pub max_certified_bound: Vec<Option<f64>>,
+}
+
+/// Everything the report shows beyond the printed numbers.
+#[derive(Clone, Debug, Serialize)]
+pub struct Studies {
+    /// One ladder per pipeline stage.
+    pub ladders: Vec<Ladder>,
+    /// The Hensel construction of the cluster factor by order, per rung.
+    pub hensel_by_order: Vec<OrderProfile>,
+    /// Problem A.
+    pub problem_a: ProblemA,
+    /// The root locus along alpha_m0 (e = f = 0) and along f_plus (am = 0.001, e = 0).
+    pub root_locus: Vec<RootLocus>,
+}
+
+/// The u-degree of a ladder label `G1/X^2*alpha_m0*e_plus^2` (everything but X).
+fn u_degree(label: &str) -> u32 {
+    let mono = label.rsplit('/').next().unwrap_or("");
+    mono.split('*')
+        .filter(|f| !f.is_empty())
+        .map(|f| match f.split_once('^') {
+            Some((v, k)) => (v, k.parse::<u32>().unwrap_or(1)),
+            None => (f, 1),
+        })
+        .filter(|(v, _)| *v != "X")
+        .map(|(_, k)| k)
+        .sum()
+}
+
+fn order_profiles(ladder: &Ladder, order: u32) -> Vec<OrderProfile> {
+    let k = order as usize + 1;
+    ladder
+        .rungs
+        .iter()
+        .filter(|r| r.status == "ok")
+        .map(|r| {
+            let mut lost = vec![0.0f64; k];
+            let mut canc: Vec<Option<f64>> = vec![None; k];
+            let mut cert: Vec<Option<f64>> = vec![None; k];
+            for c in &r.coefficients {
+                let d = (u_degree(&c.label) as usize).min(k - 1);
+                lost[d] = lost[d].max(c.digits_lost);
+                if let Some(x) = c.cancellation_digits.filter(|x| x.is_finite()) {
+                    canc[d] = Some(canc[d].map_or(x, |y: f64| y.max(x)));
+                }
+                if let Some(x) = c.certified_bound.filter(|x| x.is_finite()) {
+                    cert[d] = Some(cert[d].map_or(x, |y: f64| y.max(x)));
+                }
+            }
+            OrderProfile {
+                rung: r.rung.clone(),
+                max_digits_lost: lost,
+                max_cancellation: canc,
+                max_certified_bound: cert,
+            }
+        })
+        .collect()
+}
+
+/// Runs every study; `progress(step, total, title)` is called before each.
+///
+/// # Errors
+/// Only for internal failures (fixed inputs).
+pub fn run_studies(
+    opts: &StudyOptions,
+    progress: &mut dyn FnMut(usize, usize, &str),
+) -> Result<Studies> {
+    let total = 4;
+    progress(1, total, "precision ladder of the five pipeline stages");
+    let mut ladders = Vec::new();
+    for (stage, description) in paper_stages(opts.ladder_order)? {
+        ladders.push(run_ladder(&stage, &description, &opts.rungs)?);
+    }
+    progress(
+        2,
+        total,
+        "Hensel construction of the cluster factor by order",
+    );
+    let by_order_stage = paper_stages(opts.by_order)?
+        .into_iter()
+        .find(|(s, _)| s.name() == "hensel")
+        .ok_or_else(|| Error::invalid("no Hensel stage"))?;
+    // exact Q costs ~k^6 here (37 s at k = 8); the 1024-bit run is the reference instead
+    let rungs: Vec<Rung> = opts
+        .rungs
+        .iter()
+        .copied()
+        .filter(|r| *r != Rung::Exact || opts.by_order <= 4)
+        .collect();
+    let by_order = run_ladder(&by_order_stage.0, &by_order_stage.1, &rungs)?;
+    let hensel_by_order = order_profiles(&by_order, opts.by_order);
+    progress(3, total, "problem A: tiny terms and parameter scaling");
+    let problem_a = problem_a()?;
+    progress(4, total, "root locus");
+    let zero = Rational::new();
+    let am_grid = grid(&zero, &Rational::from((1, 100)), opts.locus_points);
+    let f_grid = grid(
+        &Rational::from((-1, 20)),
+        &Rational::from((1, 20)),
+        opts.locus_points,
+    );
+    let root_locus = vec![
+        root_locus(
+            "alpha_m0",
+            &am_grid,
+            &[("e_plus", zero.clone()), ("f_plus", zero.clone())],
+        )?,
+        root_locus(
+            "f_plus",
+            &f_grid,
+            &[
+                ("alpha_m0", Rational::from((1, 1000))),
+                ("e_plus", zero.clone()),
+            ],
+        )?,
+    ];
+    Ok(Studies {
+        ladders,
+        hensel_by_order,
+        problem_a,
+        root_locus,
+    })
+}
+
+/// The SVG files written by [`write_plots`].
+pub const PLOTS: [&str; 4] = [
+    "hensel_digits_lost.svg",
+    "hensel_certified_bound.svg",
+    "root_locus.svg",
+    "root_locus_zoom.svg",
+];
+
+/// Writes the plots into `dir`.
+///
+/// # Errors
+/// [`Error::Io`] when a file cannot be written.
+pub fn write_plots(dir: &Path, s: &Studies) -> Result<()> {
+    let per_order = |f: &dyn Fn(&OrderProfile) -> Vec<Option<f64>>| -> Vec<Series> {
+        s.hensel_by_order
+            .iter()
+            .map(|p| Series {
+                name: p.rung.clone(),
+                points: f(p)
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(k, v)| v.map(|v| (k as f64, v)))
+                    .collect(),
+            })
+            .filter(|s| !s.points.is_empty())
+            .collect()
+    };
+    let lost = per_order(&|p| {
+        p.max_digits_lost
+            .iter()
+            .map(|&x| (p.rung != "q").then_some(x))
+            .collect()
+    });
+    line_chart(
+        &dir.join(PLOTS[0]),
+        "Cluster factor (4.16): digits lost against the order k, per precision",
+        "order k (total degree in alpha_m0, e_plus, f_plus)",
+        "max digits lost log10(rel. error / u)",
+        &lost,
+        false,
+    )?;
+    let cert = per_order(&|p| p.max_certified_bound.clone());
+    line_chart(
+        &dir.join(PLOTS[1]),
+        "Cluster factor (4.16): certified relative bound (ball radius / |mid|) against k",
+        "order k",
+        "max relative radius",
+        &cert,
+        true,
+    )?;
+    let locus_series = |zoom: Option<f64>| -> Vec<Series> {
+        s.root_locus
+            .iter()
+            .map(|l| Series {
+                name: format!(
+                    "{} varying ({})",
+                    l.param,
+                    l.fixed
+                        .iter()
+                        .map(|(n, v)| format!("{n} = {v}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+                points: l
+                    .points
+                    .iter()
+                    .flat_map(|p| p.roots.iter().copied())
+                    .filter(|(re, im)| zoom.is_none_or(|z| re.hypot(*im) <= z))
+                    .collect(),
+            })
+            .collect()
+    };
+    scatter_chart(
+        &dir.join(PLOTS[2]),
+        "Eigenvalues of A (roots of C) as alpha_m0 and f_plus vary",
+        &locus_series(None),
+    )?;
+    scatter_chart(
+        &dir.join(PLOTS[3]),
+        "Eigenvalues near 0 (|λ| ≤ 0.05): the clusters of section 4.3",
+        &locus_series(Some(0.05)),
+    )?;
+    Ok(())
+}
+
+fn structure_name(s: Structure) -> &'static str {
+    match s {
+        Structure::Remainder => "remainder R",
+        Structure::BelowPolygon => "below polygon",
+        Structure::OnPolygon => "on polygon",
+        Structure::Above => "above polygon",
+    }
+}
+
+/// The studies as Markdown sections.
+pub fn render_markdown(s: &Studies) -> String {
+    let mut md = String::from("\n## Precision ladder\n\n");
+    md += "Each stage of the pipeline is run on the same exact input over f64, MPFR at 53/64/113/256/1024 bits, balls (f64 and MPFR midpoints, rigorous radii) and exact Q. ";
+    md += "Digits lost = log10(relative error / u) against the reference; cancellation = log10(absolute-value computation / |result|) measured during the run; the certified bound is the ball radius relative to its midpoint, and \"bound holds\" counts the coefficients whose reference value lies in the ball. ";
+    md += "Per-coefficient data: `ladder/<stage>.csv` and `ladder/<stage>.json`.\n\n";
+    for l in &s.ladders {
+        md += &l.to_markdown();
+        md += "\n";
+    }
+    md += "### The cluster factor by order\n\nLargest digits lost over the coefficients of total degree k in the parameters (rows: rungs; columns: k). Plot: `hensel_digits_lost.svg`, `hensel_certified_bound.svg`.\n\n";
+    if let Some(first) = s.hensel_by_order.first() {
+        md += "| rung |";
+        for k in 0..first.max_digits_lost.len() {
+            md += &format!(" k={k} |");
+        }
+        md += "\n|---|";
+        md += &"---|".repeat(first.max_digits_lost.len());
+        md += "\n";
+        for p in &s.hensel_by_order {
+            md += &format!("| {} |", p.rung);
+            for (k, v) in p.max_digits_lost.iter().enumerate() {
+                match p.max_certified_bound.get(k).copied().flatten() {
+                    Some(b) => md += &format!(" {v:.1} (bound {b:.1e}) |"),
+                    None => md += &format!(" {v:.1} |"),
+                }
+            }
+            md += "\n";
+        }
+    }
+    let a = &s.problem_a;
+    md += "\n## Problem A: tiny terms and parameter scaling\n\n";
+    md += &format!(
+        "C̄ has {} terms; the paper drops {} (|c| < 1e-10). Computed in double precision from the paper's matrix (Berkowitz, shift, (4.13) scaling, shift to c₃), **{} term(s) are rounding noise** (the f64 ball contains 0; running estimate: {}), the worst f64 term has {:.1} correct digits. ",
+        a.total_terms,
+        a.paper_dropped,
+        a.noise_certified,
+        a.noise_estimated,
+        a.worst_f64_correct_digits
+    );
+    md += &format!(
+        "Of the dropped terms, {} are structural (the remainder R of C̄(X,0) ≈ X³·G₀, ‖R‖∞ = {:.3e}, and the terms below the wanted Newton polygon (3,0)–(1,1)–(0,2), max {:.3e}) and {} are truncations that are neither noise nor needed for the structure. The automatic rule (drop noise, project onto the structure) agrees with the paper on {} of {} terms.\n\n",
+        a.paper_dropped_structural,
+        a.remainder_norm,
+        a.below_polygon_norm,
+        a.paper_dropped_truncation,
+        a.agree,
+        a.total_terms
+    );
+    md += "| term | exact value | f64 correct digits | f64 ball radius | noise (ball) | noise (running est.) | structure | paper drops | automatic rule drops |\n|---|---|---|---|---|---|---|---|---|\n";
+    for t in &a.terms {
+        md += &format!(
+            "| {} | {:.4e} | {:.1} | {:.2e} | {} | {} | {} | {} | {} |\n",
+            if t.monomial.is_empty() {
+                "1"
+            } else {
+                &t.monomial
+            },
+            t.exact,
+            t.f64_correct_digits,
+            t.ball_radius,
+            t.noise_certified,
+            t.noise_estimated,
+            structure_name(t.structure),
+            t.paper_drops,
+            t.auto_drops
+        );
+    }
+    md += "\nParameter scaling u_i → σ_i·u_i by least squares on log10|coefficient|:\n\n| fitted on | σ(alpha_m0) | σ(e_plus) | σ(f_plus) | spread before | after | std before | after |\n|---|---|---|---|---|---|---|---|\n";
+    for sc in [&a.scaling_all, &a.scaling_kept] {
+        md += &format!(
+            "| {} | {:.4} | {:.4} | {:.4} | {:.2} | {:.2} | {:.2} | {:.2} |\n",
+            sc.fitted_on,
+            sc.factors[0],
+            sc.factors[1],
+            sc.factors[2],
+            sc.spread_before,
+            sc.spread_after,
+            sc.std_before,
+            sc.std_after
+        );
+    }
+    md += "\nTerms whose fate under the fixed threshold 1e-10 changes when it is applied after the scaling:\n\n| scaling | term | structure | dropped before | dropped after |\n|---|---|---|---|---|\n";
+    for c in &a.threshold_changes {
+        md += &format!(
+            "| {} | {} | {} | {} | {} |\n",
+            c.scaling,
+            c.monomial,
+            structure_name(c.structure),
+            c.dropped_before,
+            c.dropped_after
+        );
+    }
+    md += "\n## Plots\n\n";
+    for p in PLOTS {
+        md += &format!("* [`{p}`]({p})\n");
+    }
+    md
+}
