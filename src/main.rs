@@ -112,6 +112,11 @@ enum Command {
         #[arg(long, hide = true)]
         quick: bool,
     },
+    /// Studies: the precision ladder of a pipeline stage on any input, problem A.
+    Study {
+        #[command(subcommand)]
+        command: StudyCommand,
+    },
     /// Multivariate Hensel construction: lift F(X, 0) = G1···Gr (given, or a cluster split
     /// X^m · cofactor) to F ≡ G1(k)···Gr(k) modulo the parameters' degree k + 1.
     Hensel {
@@ -332,6 +337,86 @@ enum Command {
     },
 }
 
+/// The studies.
+#[derive(Subcommand)]
+enum StudyCommand {
+    /// Run one pipeline stage over f64, MPFR, balls and Q on the same exact input and measure,
+    /// per output coefficient, the relative error, digits lost, cancellation and certified
+    /// bound (JSON: the whole ladder; --csv: one row per rung and coefficient).
+    Cancellation {
+        /// The stage: charpoly, sqf, hensel, hensel-series, series-roots.
+        #[arg(long)]
+        stage: String,
+        #[command(flatten)]
+        input: StudySource,
+        /// The main variable.
+        #[arg(long, default_value = "X")]
+        var: String,
+        /// The parameters (hensel, hensel-series, series-roots), comma-separated.
+        #[arg(long, value_delimiter = ',')]
+        params: Vec<String>,
+        /// Values of other variables, substituted first, e.g. alpha_m0=1/1000.
+        #[arg(long, value_name = "NAME=VALUE,...")]
+        at: Option<String>,
+        /// The expansion point of series-roots (default: all parameters 0).
+        #[arg(long, value_name = "NAME=VALUE,...")]
+        point: Option<String>,
+        /// The root of F(X, point) to expand (series-roots), an exact number such as -0.003371.
+        #[arg(long, allow_hyphen_values = true)]
+        root: Option<String>,
+        /// The cluster centre (hensel), e.g. 7.4044e-6.
+        #[arg(long, allow_hyphen_values = true)]
+        centre: Option<String>,
+        /// The cluster multiplicity (hensel).
+        #[arg(long)]
+        multiplicity: Option<usize>,
+        /// The order k (hensel, hensel-series, series-roots).
+        #[arg(long, default_value_t = 4)]
+        order: u32,
+        /// The rungs, comma-separated: f64, mpfr:BITS or BITS, ball-f64, ball:BITS, q
+        /// (default: f64,53,64,113,256,1024,ball-f64,ball:53,ball:113,ball:256,q).
+        #[arg(long)]
+        precisions: Option<String>,
+        /// Write one CSV row per rung and coefficient to this file (atomically).
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// Replace an existing --csv file.
+        #[arg(long)]
+        force: bool,
+        /// Print the whole ladder as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Problem A on Example 1: which tiny terms are rounding noise (f64 balls, running error
+    /// estimate), which are a projection onto the singular structure, and a fitted scaling.
+    ProblemA {
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// The input of `study cancellation`.
+#[derive(clap::Args)]
+#[group(required = true, multiple = false)]
+struct StudySource {
+    /// The paper's own input of the stage (section 4 of the paper).
+    #[arg(long)]
+    paper: bool,
+    /// A polynomial, e.g. "X^3 - a*X + a^2*b".
+    #[arg(long)]
+    expr: Option<String>,
+    /// A polynomial file.
+    #[arg(long, value_name = "FILE")]
+    poly: Option<PathBuf>,
+    /// A matrix file (charpoly stage; first line "R C", then rows of comma-separated entries).
+    #[arg(long, value_name = "FILE")]
+    matrix: Option<PathBuf>,
+    /// An aircraft file (the paper's aircraft when no FILE is given).
+    #[arg(long, value_name = "FILE", num_args = 0..=1, default_missing_value = "")]
+    aircraft: Option<String>,
+}
+
 /// Where the polynomial of `series` comes from.
 #[derive(clap::Args)]
 #[group(required = true, multiple = false)]
@@ -474,6 +559,7 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
             let value = serde_json::json!({"items": items, "out": out.display().to_string()});
             Ok((text, value, json))
         }
+        Command::Study { command } => run_study(command),
         Command::Hensel {
             source,
             var,
@@ -683,6 +769,77 @@ fn load_poly(
     }
     let text = cli::expression_source(source.expr.as_deref(), source.file.as_deref())?;
     hensel_lab::poly::parse_exact(&text)
+}
+
+fn run_study(command: StudyCommand) -> hensel_lab::Result<(String, serde_json::Value, bool)> {
+    match command {
+        StudyCommand::ProblemA { json } => {
+            let (text, value) = cli::problem_a_command()?;
+            Ok((text, value, json))
+        }
+        StudyCommand::Cancellation {
+            stage,
+            input,
+            var,
+            params,
+            at,
+            point,
+            root,
+            centre,
+            multiplicity,
+            order,
+            precisions,
+            csv,
+            force,
+            json,
+        } => {
+            let input = if input.paper {
+                cli::StudyInput::Paper
+            } else if let Some(a) = &input.aircraft {
+                let path = (!a.is_empty()).then(|| PathBuf::from(a));
+                cli::StudyInput::Aircraft(Box::new(cli::load_aircraft(path.as_deref())?))
+            } else if let Some(m) = &input.matrix {
+                let text = cli::read_input(m)?;
+                cli::StudyInput::Matrix(hensel_lab::matrix::parse_matrix(&text, Some(&var))?)
+            } else {
+                let text = cli::expression_source(input.expr.as_deref(), input.poly.as_deref())?;
+                cli::StudyInput::Poly(hensel_lab::poly::parse_exact(&text)?)
+            };
+            let at = at
+                .as_deref()
+                .map(parse_assignments)
+                .transpose()?
+                .unwrap_or_default();
+            let point = match point.as_deref() {
+                Some(p) => values_in_order(&params, &parse_assignments(p)?, "--point")?,
+                None => Vec::new(),
+            };
+            let number = |t: Option<String>, what: &str| {
+                t.as_deref().map(|t| cli::parse_number(t, what)).transpose()
+            };
+            let rungs = match precisions.as_deref() {
+                Some(p) => hensel_lab::study::ladder::Rung::parse_list(p)?,
+                None => hensel_lab::study::ladder::Rung::standard(),
+            };
+            let args = cli::CancellationArgs {
+                stage,
+                input,
+                var,
+                params,
+                at,
+                point,
+                root: number(root, "--root")?,
+                centre: number(centre, "--centre")?,
+                multiplicity,
+                order,
+                rungs,
+                csv,
+                force,
+            };
+            let (text, value) = cli::cancellation_command(&args)?;
+            Ok((text, value, json))
+        }
+    }
 }
 
 /// The values of `names` from assignments (missing names are 0; unknown names are errors).

@@ -11,6 +11,7 @@ mod perturb;
 mod roots;
 mod series;
 mod sqf;
+mod study;
 
 pub use expand::{ExpandArgs, expand};
 pub use field_spec::FieldSpec;
@@ -21,6 +22,7 @@ pub use perturb::{PerturbArgs, perturb_command};
 pub use roots::{RootsArgs, roots_command};
 pub use series::{SeriesArgs, parse_root_value, series_command};
 pub use sqf::{GcdArgs, SqfArgs, gcd_command, parse_tolerance, parse_weights, sqf_command};
+pub use study::{CancellationArgs, STAGES, StudyInput, cancellation_command, problem_a_command};
 
 use crate::error::{Error, Result};
 use std::path::Path;

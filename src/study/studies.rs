@@ -306,7 +306,17 @@ pub fn render_markdown(s: &Studies) -> String {
             md += "\n";
         }
     }
-    let a = &s.problem_a;
+    md += &render_problem_a(&s.problem_a);
+    md += "\n## Plots\n\n";
+    for p in PLOTS {
+        md += &format!("* [`{p}`]({p})\n");
+    }
+    md
+}
+
+/// Problem A as a Markdown section.
+pub fn render_problem_a(a: &ProblemA) -> String {
+    let mut md = String::new();
     md += "\n## Problem A: tiny terms and parameter scaling\n\n";
     md += &format!(
         "C̄ has {} terms; the paper drops {} (|c| < 1e-10). Computed in double precision from the paper's matrix (Berkowitz, shift, (4.13) scaling, shift to c₃), **{} term(s) are rounding noise** (the f64 ball contains 0; running estimate: {}), the worst f64 term has {:.1} correct digits. ",
@@ -368,10 +378,6 @@ pub fn render_markdown(s: &Studies) -> String {
             c.dropped_before,
             c.dropped_after
         );
-    }
-    md += "\n## Plots\n\n";
-    for p in PLOTS {
-        md += &format!("* [`{p}`]({p})\n");
     }
     md
 }
