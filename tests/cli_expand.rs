@@ -124,3 +124,34 @@ fn help_on_every_subcommand() {
         assert!(String::from_utf8_lossy(&out.stdout).contains("Usage"));
     }
 }
+
+/// The ball fields on the command line: midpoints correctly rounded, the field name round
+/// trips, a bad precision is exit code 2.
+#[test]
+fn ball_fields_on_the_command_line() {
+    for (field, prec) in [("ball:128", 128u32), ("ball-f64", 53)] {
+        let v = json_of(&["expand", "(x + 1/3)^2", "--field", field, "--json"]);
+        assert_eq!(v["field"], field);
+        assert_eq!(v["accuracy"]["precision_bits"], prec);
+        let poly = v["poly"].as_str().unwrap();
+        // the constant term 1/9, correctly rounded at the midpoint precision
+        let last = poly.rsplit(" + ").next().unwrap();
+        let got = Float::parse(last).map(|p| Float::with_val(prec, p)).unwrap();
+        assert_eq!(got, Float::with_val(prec, &Rational::from((1, 9))), "{field}: {poly}");
+    }
+    let v = json_of(&[
+        "hensel-series",
+        "(X - b^2 - a*b)*(X^2 - a*(1 + b + a)^2)",
+        "--params",
+        "a,b",
+        "--order",
+        "2",
+        "--field",
+        "ball:128",
+        "--json",
+    ]);
+    assert_eq!(v["field"], "ball:128");
+    let out = hensel().args(["expand", "x", "--field", "ball:1"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("precision 1 bits"));
+}

@@ -1,9 +1,11 @@
 //! One ring-axiom suite, run on every field: Q (GMP and num-rational), MPFR at 53/113/256
-//! bits, f64, complex MPFR and complex f64, and the polynomial ring Q[x, y].
+//! bits, f64, complex MPFR and complex f64, the polynomial ring Q[x, y], and the ball fields.
 //!
 //! Exact fields must satisfy the axioms exactly. Inexact fields must satisfy them within a
 //! tolerance that follows from the unit roundoff u: an identity whose two sides each take
-//! k roundings differs by at most about 2k·u times the size of the terms involved.
+//! k roundings differs by at most about 2k·u times the size of the terms involved. Ball
+//! fields satisfy them as containment: both sides of an identity, evaluated on the balls of
+//! exact rationals, contain the exact value of that identity.
 
 mod common;
 
@@ -273,4 +275,73 @@ fn zero_test_policy_is_exact_for_q_and_thresholded_for_floats() {
     let norm = Magnitude::from_rational(&Rational::from((1, rug::Integer::from(10).pow(490))));
     assert!(ZeroTest::relative(Magnitude::from_f64(1e-9)).is_negligible(&m, &small, norm));
     assert!(!ZeroTest::relative(Magnitude::from_f64(1e-11)).is_negligible(&m, &small, norm));
+}
+
+/// `exact ∈ x` for a ball element, decided exactly.
+fn ball_contains<F: RealField>(ring: &F, x: &F::Element, exact: &Rational) -> bool {
+    match (ring.to_rational(x), ring.error_radius(x).to_rational()) {
+        (Ok(m), Some(r)) => Rational::from(exact - m).abs() <= r,
+        _ => false, // these small inputs never overflow
+    }
+}
+
+/// The axioms as containment: each side of each identity, computed on the balls of the
+/// exact rationals `q`, contains the exact value.
+fn check_ball_axioms<F: RealField>(ring: &F, q: &[Rational; 3]) {
+    let [a, b, c] = q.clone().map(|x| ring.from_rational(&x));
+    let [qa, qb, qc] = q;
+    let has = |x: &F::Element, v: Rational, what: &str| {
+        assert!(
+            ball_contains(ring, x, &v),
+            "{what} in {}: {} ± {} does not contain {v}",
+            ring.name(),
+            ring.to_string(x),
+            ring.error_radius(x)
+        );
+    };
+    let sum = Rational::from(qa + qb) + qc;
+    has(&ring.add(&ring.add(&a, &b), &c), sum.clone(), "(a+b)+c");
+    has(&ring.add(&a, &ring.add(&b, &c)), sum, "a+(b+c)");
+    let prod = Rational::from(qa * qb) * qc;
+    has(&ring.mul(&ring.mul(&a, &b), &c), prod.clone(), "(ab)c");
+    has(&ring.mul(&a, &ring.mul(&b, &c)), prod, "a(bc)");
+    let dist = Rational::from(qa * Rational::from(qb + qc));
+    has(&ring.mul(&a, &ring.add(&b, &c)), dist.clone(), "a(b+c)");
+    has(&ring.add(&ring.mul(&a, &b), &ring.mul(&a, &c)), dist, "ab+ac");
+    has(&ring.sub(&a, &a), Rational::new(), "a−a");
+    has(&ring.add(&a, &ring.neg(&a)), Rational::new(), "a+(−a)");
+    has(&ring.mul(&a, &ring.zero()), Rational::new(), "a·0");
+    assert!(ring.is_zero(&ring.mul(&a, &ring.zero())), "a·0 is the exact zero");
+    assert!(ring.eq_exact(&ring.add(&a, &b), &ring.add(&b, &a)), "a+b = b+a");
+    assert!(ring.eq_exact(&ring.mul(&a, &b), &ring.mul(&b, &a)), "ab = ba");
+    assert!(ring.eq_exact(&ring.neg(&ring.neg(&a)), &a), "−(−a) = a");
+    let mut acc = c.clone();
+    ring.mul_add_assign(&mut acc, &a, &b);
+    has(&acc, Rational::from(qa * qb) + qc, "c+ab fused");
+    has(&ring.pow(&a, 3), qa.clone().pow(3u32), "a^3");
+    assert!(ring.is_one(&ring.pow(&a, 0)), "a^0 = 1");
+    if *qa.numer() != 0 {
+        let inv = ring.try_inv(&a).unwrap();
+        has(&ring.mul(&a, &inv), Rational::from(1), "a·(1/a)");
+        let quo = ring.try_div(&b, &a).unwrap();
+        has(&ring.mul(&quo, &a), qb.clone(), "(b/a)·a");
+    } else {
+        assert!(ring.try_inv(&a).is_err(), "1/0 is an error");
+    }
+}
+
+proptest! {
+    #![proptest_config(common::config(1.0))]
+    #[test]
+    fn axioms_ball_fields_as_containment(
+        a in common::rational(),
+        b in common::rational(),
+        c in common::rational(),
+    ) {
+        let q = [a, b, c];
+        for bits in [2u32, 24, 53, 256] {
+            check_ball_axioms(&BallMpfrField::new(bits), &q);
+        }
+        check_ball_axioms(&BallF64Field, &q);
+    }
 }

@@ -58,6 +58,25 @@ use super::{Magnitude, tidy_float_string};
 use rug::Rational;
 use rug::float::Round;
 
+/// Radius sums that stay exact when one term is zero ([`Magnitude::add_up`] always widens,
+/// which would make `−(−a)` or `|a|` grow the radius of an exact-op result).
+trait RadiusSum {
+    /// An upper bound of `self + other`, exactly `self` (or `other`) when the other is zero.
+    fn plus(self, other: Magnitude) -> Magnitude;
+}
+
+impl RadiusSum for Magnitude {
+    fn plus(self, other: Magnitude) -> Magnitude {
+        if other.is_zero() {
+            self
+        } else if self.is_zero() {
+            other
+        } else {
+            self.add_up(other)
+        }
+    }
+}
+
 /// `mid ± rad` with the radius printed upward-rounded to 3 significant digits.
 fn with_radius(mid: &str, rad: Magnitude) -> String {
     format!("{mid} ± {}", radius_string_up(rad))

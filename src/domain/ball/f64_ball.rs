@@ -17,7 +17,7 @@
 //!
 //! An overflow gives an infinite midpoint, and with it an infinite radius.
 
-use super::{accuracy_bits, interval, interval_contains, with_radius};
+use super::{RadiusSum, accuracy_bits, interval, interval_contains, with_radius};
 use crate::domain::{ConvertExact, Field, Magnitude, MpfrBall, RealField, Ring};
 use crate::error::{Error, Result};
 use rug::float::Round;
@@ -115,7 +115,7 @@ fn rounding_bound(r: f64) -> Magnitude {
     }
     let rel = Magnitude::from_f64(r).mul_up(Magnitude::pow2(-53));
     if r.abs() < f64::MIN_POSITIVE {
-        rel.add_up(Magnitude::pow2(-1074))
+        rel.plus(Magnitude::pow2(-1074))
     } else {
         rel
     }
@@ -172,7 +172,7 @@ impl BallF64Field {
         match x.mid().to_rational() {
             Some(q) => {
                 let b = self.from_rational(&q);
-                F64Ball::new(b.mid, b.rad.add_up(x.rad()))
+                F64Ball::new(b.mid, b.rad.plus(x.rad()))
             }
             None => F64Ball::new(f64::NAN, Magnitude::INFINITY),
         }
@@ -200,7 +200,7 @@ impl BallF64Field {
             Ordering::Equal => {
                 // [0, 2·mid] inside [h ± h], h ≥ √(2·mid)/2
                 let half = m
-                    .add_up(a.rad)
+                    .plus(a.rad)
                     .sqrt_up()
                     .mul_up(Magnitude::pow2(-1));
                 let h = half.to_f64_up();
@@ -216,7 +216,7 @@ impl BallF64Field {
                 } else {
                     rounding_bound(s)
                 };
-                Some(F64Ball::new(s, rad.add_up(err)))
+                Some(F64Ball::new(s, rad.plus(err)))
             }
         }
     }
@@ -263,8 +263,8 @@ impl BallF64Field {
     fn product_radius(a: &F64Ball, b: &F64Ball) -> Magnitude {
         Magnitude::from_f64(a.mid)
             .mul_up(b.rad)
-            .add_up(Magnitude::from_f64(b.mid).mul_up(a.rad))
-            .add_up(a.rad.mul_up(b.rad))
+            .plus(Magnitude::from_f64(b.mid).mul_up(a.rad))
+            .plus(a.rad.mul_up(b.rad))
     }
 }
 
@@ -308,15 +308,15 @@ impl Ring for BallF64Field {
     }
     fn add(&self, a: &F64Ball, b: &F64Ball) -> F64Ball {
         let (s, err) = two_sum(a.mid, b.mid);
-        F64Ball::new(s, a.rad.add_up(b.rad).add_up(err))
+        F64Ball::new(s, a.rad.plus(b.rad).plus(err))
     }
     fn sub(&self, a: &F64Ball, b: &F64Ball) -> F64Ball {
         let (s, err) = two_sum(a.mid, -b.mid);
-        F64Ball::new(s, a.rad.add_up(b.rad).add_up(err))
+        F64Ball::new(s, a.rad.plus(b.rad).plus(err))
     }
     fn mul(&self, a: &F64Ball, b: &F64Ball) -> F64Ball {
         let (p, err) = two_prod(a.mid, b.mid);
-        F64Ball::new(p, Self::product_radius(a, b).add_up(err))
+        F64Ball::new(p, Self::product_radius(a, b).plus(err))
     }
     fn neg(&self, a: &F64Ball) -> F64Ball {
         F64Ball::new(-a.mid, a.rad)
@@ -328,9 +328,9 @@ impl Ring for BallF64Field {
         let (s, e2) = two_sum(acc.mid, p);
         let rad = acc
             .rad
-            .add_up(Self::product_radius(a, b))
-            .add_up(e1)
-            .add_up(e2);
+            .plus(Self::product_radius(a, b))
+            .plus(e1)
+            .plus(e2);
         *acc = F64Ball::new(s, rad);
     }
     fn is_zero(&self, a: &F64Ball) -> bool {
@@ -369,7 +369,7 @@ impl Field for BallF64Field {
         let rad = a.rad.div_up(gap.mul_down(m));
         Ok(F64Ball::new(
             q,
-            rad.add_up(Self::quotient_error(1.0, a.mid, q)),
+            rad.plus(Self::quotient_error(1.0, a.mid, q)),
         ))
     }
     /// # Errors
@@ -380,11 +380,11 @@ impl Field for BallF64Field {
         let num = a
             .rad
             .mul_up(mb)
-            .add_up(Magnitude::from_f64(a.mid).mul_up(b.rad));
+            .plus(Magnitude::from_f64(a.mid).mul_up(b.rad));
         let rad = num.div_up(gap.mul_down(mb));
         Ok(F64Ball::new(
             q,
-            rad.add_up(Self::quotient_error(a.mid, b.mid, q)),
+            rad.plus(Self::quotient_error(a.mid, b.mid, q)),
         ))
     }
 }

@@ -1,6 +1,6 @@
 //! Balls with MPFR midpoints: [`BallMpfrField`] and its elements [`MpfrBall`].
 
-use super::{accuracy_bits, interval, interval_contains, with_radius};
+use super::{RadiusSum, accuracy_bits, interval, interval_contains, with_radius};
 use crate::domain::mpfr::{MAX_PREC, MIN_PREC};
 use crate::domain::{ConvertExact, F64Ball, Field, Magnitude, RealField, Ring, fmt_float};
 use crate::error::{Error, Result};
@@ -124,7 +124,7 @@ fn rounding_error(x: &Float, dir: Ordering) -> Magnitude {
             let e = i64::from(e);
             let half_ulp = Magnitude::pow2(e - i64::from(x.prec()) - 1);
             if e <= emin + 1 {
-                half_ulp.add_up(Magnitude::pow2(emin))
+                half_ulp.plus(Magnitude::pow2(emin))
             } else {
                 half_ulp
             }
@@ -188,7 +188,7 @@ impl BallMpfrField {
     /// A ball from a midpoint result and its ternary value: the rounding error joins `rad`.
     fn ball(&self, (mid, dir): (Float, Ordering), rad: Magnitude) -> MpfrBall {
         let err = rounding_error(&mid, dir);
-        MpfrBall::new(mid, rad.add_up(err))
+        MpfrBall::new(mid, rad.plus(err))
     }
 
     /// `x` rounded to this field's precision, with its rounding error added to the radius
@@ -277,7 +277,7 @@ impl BallMpfrField {
             Ordering::Greater => None,
             Ordering::Equal => {
                 // [0, 2·mid]: the ball [h ± h] with h ≥ √(2·mid)/2
-                let top = Magnitude::from_float_up(&a.mid).add_up(a.rad);
+                let top = Magnitude::from_float_up(&a.mid).plus(a.rad);
                 let half = top.sqrt_up().mul_up(Magnitude::pow2(-1));
                 let h = half.to_float_up(self.prec);
                 let r = Magnitude::from_float_up(&h);
@@ -300,8 +300,8 @@ impl BallMpfrField {
         let ma = Magnitude::from_float_up(&a.mid);
         let mb = Magnitude::from_float_up(&b.mid);
         ma.mul_up(b.rad)
-            .add_up(mb.mul_up(a.rad))
-            .add_up(a.rad.mul_up(b.rad))
+            .plus(mb.mul_up(a.rad))
+            .plus(a.rad.mul_up(b.rad))
     }
 }
 
@@ -332,13 +332,13 @@ impl Ring for BallMpfrField {
     fn add(&self, a: &MpfrBall, b: &MpfrBall) -> MpfrBall {
         self.ball(
             Float::with_val_round(self.prec, &a.mid + &b.mid, Round::Nearest),
-            a.rad.add_up(b.rad),
+            a.rad.plus(b.rad),
         )
     }
     fn sub(&self, a: &MpfrBall, b: &MpfrBall) -> MpfrBall {
         self.ball(
             Float::with_val_round(self.prec, &a.mid - &b.mid, Round::Nearest),
-            a.rad.add_up(b.rad),
+            a.rad.plus(b.rad),
         )
     }
     fn mul(&self, a: &MpfrBall, b: &MpfrBall) -> MpfrBall {
@@ -357,7 +357,7 @@ impl Ring for BallMpfrField {
             a.mid.mul_add_ref(&b.mid, &acc.mid),
             Round::Nearest,
         );
-        let rad = acc.rad.add_up(Self::product_radius(a, b));
+        let rad = acc.rad.plus(Self::product_radius(a, b));
         *acc = self.ball(mid, rad);
     }
     fn is_zero(&self, a: &MpfrBall) -> bool {
@@ -411,7 +411,7 @@ impl Field for BallMpfrField {
         let num = a
             .rad
             .mul_up(Magnitude::from_float_up(&b.mid))
-            .add_up(Magnitude::from_float_up(&a.mid).mul_up(b.rad));
+            .plus(Magnitude::from_float_up(&a.mid).mul_up(b.rad));
         let rad = num.div_up(gap.mul_down(lo));
         Ok(self.ball(
             Float::with_val_round(self.prec, &a.mid / &b.mid, Round::Nearest),
