@@ -58,7 +58,8 @@ fn assert_encloses<F: RealField>(ring: &F, x: &F::Element, exact: &Rational, wha
 fn assert_tight<F: RealField>(ring: &F, x: &F::Element, propagated: &Rational, what: &str) {
     let (m, r) = mid_rad(ring, x).unwrap_or_else(|| panic!("{what}: an infinite ball"));
     let u = ring.unit_roundoff().to_rational().unwrap();
-    let bound = Rational::from(propagated * 4u32) + Rational::from(&u * m.abs() * 4u32) + pow2(-1070);
+    let bound =
+        Rational::from(propagated * 4u32) + Rational::from(&u * m.abs() * 4u32) + pow2(-1070);
     assert!(
         r <= bound,
         "{what} in {}: radius {} is far above the propagated {}",
@@ -78,7 +79,11 @@ fn points(m: &Rational, r: &Rational, t: &Rational) -> Vec<Rational> {
     ]
 }
 
-fn ball_points<F: RealField>(ring: &F, x: &F::Element, t: &Rational) -> (Rational, Rational, Vec<Rational>) {
+fn ball_points<F: RealField>(
+    ring: &F,
+    x: &F::Element,
+    t: &Rational,
+) -> (Rational, Rational, Vec<Rational>) {
     let (m, r) = mid_rad(ring, x).expect("finite input ball");
     let p = points(&m, &r, t);
     (m, r, p)
@@ -123,11 +128,18 @@ fn check_all<F: RealField + SquareRoots>(
             assert_encloses(ring, &diff, &Rational::from(x - y), "a − b");
             assert_encloses(ring, &prod, &Rational::from(x * y), "a·b");
             for z in &pc {
-                assert_encloses(ring, &fused, &Rational::from(z + Rational::from(x * y)), "c + a·b");
+                assert_encloses(
+                    ring,
+                    &fused,
+                    &Rational::from(z + Rational::from(x * y)),
+                    "c + a·b",
+                );
             }
         }
     }
-    let ab_prop = Rational::from(ma.clone().abs() * &rb) + Rational::from(mb.clone().abs() * &ra) + Rational::from(&ra * &rb);
+    let ab_prop = Rational::from(ma.clone().abs() * &rb)
+        + Rational::from(mb.clone().abs() * &ra)
+        + Rational::from(&ra * &rb);
     if ring.to_rational(&sum).is_ok() {
         assert_tight(ring, &sum, &Rational::from(&ra + &rb), "a + b");
         assert_tight(ring, &diff, &Rational::from(&ra + &rb), "a − b");
@@ -139,7 +151,12 @@ fn check_all<F: RealField + SquareRoots>(
         // the f64 version rounds a·b before the sum: allow u·|a·b| for that rounding
         let u = ring.unit_roundoff().to_rational().unwrap();
         let extra = Rational::from(&u * Rational::from(&ma * &mb).abs());
-        assert_tight(ring, &fused, &(Rational::from(&ab_prop + &rc) + extra), "c + a·b");
+        assert_tight(
+            ring,
+            &fused,
+            &(Rational::from(&ab_prop + &rc) + extra),
+            "c + a·b",
+        );
     }
 
     let neg = ring.neg(a);
@@ -158,9 +175,17 @@ fn check_all<F: RealField + SquareRoots>(
     match ring.sqrt_checked(a) {
         Some(s) => {
             // only for balls inside [0, ∞)
-            assert!(Rational::from(&ma - &ra) >= 0, "a square root of a ball with negatives");
+            assert!(
+                Rational::from(&ma - &ra) >= 0,
+                "a square root of a ball with negatives"
+            );
             for x in &pa {
-                assert!(encloses_sqrt(ring, &s, x), "√{x} not in {} ± {}", ring.to_string(&s), ring.error_radius(&s));
+                assert!(
+                    encloses_sqrt(ring, &s, x),
+                    "√{x} not in {} ± {}",
+                    ring.to_string(&s),
+                    ring.error_radius(&s)
+                );
             }
         }
         None => assert!(
@@ -208,7 +233,10 @@ fn check_division<F: RealField>(
                     Error::InsufficientPrecision { .. } => {
                         // contains zero, or touches it within the 2^-50 slack of the test
                         let slack = Rational::from(rb * (Rational::from(1) + pow2(-50)));
-                        assert!(mb.clone().abs() <= slack, "refused to invert a ball away from zero");
+                        assert!(
+                            mb.clone().abs() <= slack,
+                            "refused to invert a ball away from zero"
+                        );
                     }
                     Error::NotRepresentable(_) => {}
                     other => panic!("unexpected error {other}"),
@@ -224,7 +252,8 @@ fn check_division<F: RealField>(
 
 /// A rational `n/d · 2^e`.
 fn scaled_rational(exp: std::ops::RangeInclusive<i32>) -> impl Strategy<Value = Rational> {
-    (-1_000_000i64..=1_000_000, 1u32..=997, exp).prop_map(|(n, d, e)| Rational::from((n, d)) * pow2(e))
+    (-1_000_000i64..=1_000_000, 1u32..=997, exp)
+        .prop_map(|(n, d, e)| Rational::from((n, d)) * pow2(e))
 }
 
 /// A radius relative to the size of `m`: zero, or `f·2^(e(m) + k)` with `k` in `lo..=hi`.
@@ -427,7 +456,10 @@ fn inverting_a_cancelled_difference_needs_enough_bits() {
     for bits in [53u32, 64, 100] {
         let f = BallMpfrField::new(bits);
         let d = f.sub(&f.from_rational(&x), &f.one());
-        assert!(matches!(f.try_inv(&d), Err(Error::InsufficientPrecision { .. })), "{bits}");
+        assert!(
+            matches!(f.try_inv(&d), Err(Error::InsufficientPrecision { .. })),
+            "{bits}"
+        );
     }
     let f = BallMpfrField::new(256);
     let d = f.sub(&f.from_rational(&x), &f.one());
@@ -442,7 +474,10 @@ fn inverting_a_cancelled_difference_needs_enough_bits() {
     // f64 balls cannot do it at all
     let g = BallF64Field;
     let d = g.sub(&g.from_rational(&x), &g.one());
-    assert!(matches!(g.try_inv(&d), Err(Error::InsufficientPrecision { bits: 53, .. })));
+    assert!(matches!(
+        g.try_inv(&d),
+        Err(Error::InsufficientPrecision { bits: 53, .. })
+    ));
 }
 
 #[test]
@@ -450,16 +485,34 @@ fn zero_test_is_undecided_for_balls_straddling_the_threshold() {
     let f = BallMpfrField::new(64);
     let ball = |m: f64, r: f64| MpfrBall::new(Float::with_val(64, m), Magnitude::from_f64(r));
     let exact = ZeroTest::EXACT;
-    assert_eq!(exact.decide(&f, &ball(1e-30, 1e-20), Magnitude::ONE), Decision::Undecided);
-    assert_eq!(exact.decide(&f, &ball(1.0, 1e-20), Magnitude::ONE), Decision::NonZero);
+    assert_eq!(
+        exact.decide(&f, &ball(1e-30, 1e-20), Magnitude::ONE),
+        Decision::Undecided
+    );
+    assert_eq!(
+        exact.decide(&f, &ball(1.0, 1e-20), Magnitude::ONE),
+        Decision::NonZero
+    );
     assert_eq!(exact.decide(&f, &f.zero(), Magnitude::ONE), Decision::Zero);
     // a − a is not exactly zero when a is inexact: undecided under the exact policy
     let third = f.from_rational(&Rational::from((1, 3)));
-    assert_eq!(exact.decide(&f, &f.sub(&third, &third), Magnitude::ONE), Decision::Undecided);
+    assert_eq!(
+        exact.decide(&f, &f.sub(&third, &third), Magnitude::ONE),
+        Decision::Undecided
+    );
     let tol = ZeroTest::absolute(Magnitude::from_f64(1e-10));
-    assert_eq!(tol.decide(&f, &ball(1e-30, 1e-20), Magnitude::ONE), Decision::Zero);
-    assert_eq!(tol.decide(&f, &ball(1e-10, 1e-12), Magnitude::ONE), Decision::Undecided);
-    assert_eq!(tol.decide(&f, &ball(1e-9, 1e-12), Magnitude::ONE), Decision::NonZero);
+    assert_eq!(
+        tol.decide(&f, &ball(1e-30, 1e-20), Magnitude::ONE),
+        Decision::Zero
+    );
+    assert_eq!(
+        tol.decide(&f, &ball(1e-10, 1e-12), Magnitude::ONE),
+        Decision::Undecided
+    );
+    assert_eq!(
+        tol.decide(&f, &ball(1e-9, 1e-12), Magnitude::ONE),
+        Decision::NonZero
+    );
     // the same for f64 balls, and the checked form turns Undecided into an error
     let g = BallF64Field;
     let b = F64Ball::new(1e-30, Magnitude::from_f64(1e-20));
@@ -468,7 +521,11 @@ fn zero_test_is_undecided_for_balls_straddling_the_threshold() {
         exact.is_zero_checked(&g, &b, Magnitude::ONE, "x"),
         Err(Error::InsufficientPrecision { bits: 53, .. })
     ));
-    assert!(!exact.is_zero_checked(&g, &g.one(), Magnitude::ONE, "x").unwrap());
+    assert!(
+        !exact
+            .is_zero_checked(&g, &g.one(), Magnitude::ONE, "x")
+            .unwrap()
+    );
     // at the boundary |mid| = rad the ball contains zero: never NonZero
     let touch = ball(0.5, 0.5);
     assert_ne!(exact.decide(&f, &touch, Magnitude::ONE), Decision::NonZero);
@@ -485,7 +542,9 @@ fn accuracy_and_printing() {
     assert_eq!(z.relative_accuracy_bits(), f64::NEG_INFINITY);
     // the midpoint prints so that it parses back to the same bits
     let text = f.to_string(&x);
-    let back = hensel_lab::poly::parse(&text, &MpfrField::new(100)).unwrap().constant_term();
+    let back = hensel_lab::poly::parse(&text, &MpfrField::new(100))
+        .unwrap()
+        .constant_term();
     assert_eq!(&back, x.mid());
     let s = x.to_string_with_radius();
     let (mid, rad) = s.split_once(" ± ").unwrap();
@@ -515,7 +574,18 @@ fn bad_inputs_are_errors() {
         assert!(BallF64Field.sqrt(&b).is_none());
     }
     let f = BallMpfrField::new(53);
-    assert!(f.from_rational_parts(&Rational::from(1), &Rational::from(1)).is_err());
-    assert!(BallF64Field.from_rational_parts(&Rational::from(1), &Rational::from(1)).is_err());
-    assert!(BallF64Field.from_rational_parts(&pow2(1100), &Rational::new()).is_err());
+    assert!(
+        f.from_rational_parts(&Rational::from(1), &Rational::from(1))
+            .is_err()
+    );
+    assert!(
+        BallF64Field
+            .from_rational_parts(&Rational::from(1), &Rational::from(1))
+            .is_err()
+    );
+    assert!(
+        BallF64Field
+            .from_rational_parts(&pow2(1100), &Rational::new())
+            .is_err()
+    );
 }

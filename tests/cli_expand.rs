@@ -136,8 +136,14 @@ fn ball_fields_on_the_command_line() {
         let poly = v["poly"].as_str().unwrap();
         // the constant term 1/9, correctly rounded at the midpoint precision
         let last = poly.rsplit(" + ").next().unwrap();
-        let got = Float::parse(last).map(|p| Float::with_val(prec, p)).unwrap();
-        assert_eq!(got, Float::with_val(prec, &Rational::from((1, 9))), "{field}: {poly}");
+        let got = Float::parse(last)
+            .map(|p| Float::with_val(prec, p))
+            .unwrap();
+        assert_eq!(
+            got,
+            Float::with_val(prec, &Rational::from((1, 9))),
+            "{field}: {poly}"
+        );
     }
     let v = json_of(&[
         "hensel-series",
@@ -151,7 +157,10 @@ fn ball_fields_on_the_command_line() {
         "--json",
     ]);
     assert_eq!(v["field"], "ball:128");
-    let out = hensel().args(["expand", "x", "--field", "ball:1"]).output().unwrap();
+    let out = hensel()
+        .args(["expand", "x", "--field", "ball:1"])
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("precision 1 bits"));
 }

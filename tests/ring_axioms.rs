@@ -307,13 +307,26 @@ fn check_ball_axioms<F: RealField>(ring: &F, q: &[Rational; 3]) {
     has(&ring.mul(&a, &ring.mul(&b, &c)), prod, "a(bc)");
     let dist = Rational::from(qa * Rational::from(qb + qc));
     has(&ring.mul(&a, &ring.add(&b, &c)), dist.clone(), "a(b+c)");
-    has(&ring.add(&ring.mul(&a, &b), &ring.mul(&a, &c)), dist, "ab+ac");
+    has(
+        &ring.add(&ring.mul(&a, &b), &ring.mul(&a, &c)),
+        dist,
+        "ab+ac",
+    );
     has(&ring.sub(&a, &a), Rational::new(), "a−a");
     has(&ring.add(&a, &ring.neg(&a)), Rational::new(), "a+(−a)");
     has(&ring.mul(&a, &ring.zero()), Rational::new(), "a·0");
-    assert!(ring.is_zero(&ring.mul(&a, &ring.zero())), "a·0 is the exact zero");
-    assert!(ring.eq_exact(&ring.add(&a, &b), &ring.add(&b, &a)), "a+b = b+a");
-    assert!(ring.eq_exact(&ring.mul(&a, &b), &ring.mul(&b, &a)), "ab = ba");
+    assert!(
+        ring.is_zero(&ring.mul(&a, &ring.zero())),
+        "a·0 is the exact zero"
+    );
+    assert!(
+        ring.eq_exact(&ring.add(&a, &b), &ring.add(&b, &a)),
+        "a+b = b+a"
+    );
+    assert!(
+        ring.eq_exact(&ring.mul(&a, &b), &ring.mul(&b, &a)),
+        "ab = ba"
+    );
     assert!(ring.eq_exact(&ring.neg(&ring.neg(&a)), &a), "−(−a) = a");
     let mut acc = c.clone();
     ring.mul_add_assign(&mut acc, &a, &b);

@@ -44,7 +44,7 @@
 use crate::algorithms::roots::{RootOptions, roots_exact_complex_with};
 use crate::domain::{
     BallF64Field, BallMpfrField, ComplexF64Field, ComplexMpfrField, ConvertExact, F64Ball,
-    F64Field, Field, MpfrBall, MpfrField, RationalField, ZeroTest,
+    F64Field, Field, Magnitude, MpfrBall, MpfrField, RationalField, ZeroTest,
 };
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, Vars};
@@ -264,7 +264,8 @@ fn aligned<F: Field>(f: &MultiPoly<F>, x: &str, params: &[&str]) -> Result<(Mult
 ///
 /// # Errors
 /// When F has other variables, a non-constant leading coefficient in X, degree 0 in X, or
-/// `F(X, 0)` is not `c·Xⁿ`.
+/// `F(X, 0)` is not `c·Xⁿ`; [`Error::InsufficientPrecision`] over a ball field when a
+/// coefficient of F contains zero (the diagram is not decided).
 pub fn newton_polygon<F: Field>(
     f: &MultiPoly<F>,
     x: &str,
@@ -272,6 +273,11 @@ pub fn newton_polygon<F: Field>(
 ) -> Result<NewtonPolygon<F>> {
     let (f, _) = aligned(f, x, params)?;
     let ring = f.ring().clone();
+    // the diagram is read from which terms are present: over a ball field every stored
+    // coefficient must be certainly non-zero
+    for (_, c) in f.terms() {
+        ZeroTest::EXACT.is_zero_checked(&ring, c, Magnitude::ONE, "a coefficient of F")?;
+    }
     let n = f.degree_in(0).unwrap_or(0) as usize;
     if n == 0 {
         return Err(Error::invalid(format!("F has degree 0 in {x}")));
@@ -588,7 +594,8 @@ fn substitute_series<F: Field>(
 ///
 /// # Errors
 /// As [`newton_polygon`]; [`Error::DivisionByZero`] if a denominator vanishes identically
-/// (only through rounding).
+/// (only through rounding). Over a ball field, [`Error::InsufficientPrecision`] when a
+/// discriminant term or a denominator to invert contains zero.
 pub fn hensel_series<F: SquareRoots>(
     f: &MultiPoly<F>,
     x: &str,
@@ -651,6 +658,16 @@ pub fn hensel_series<F: SquareRoots>(
                 let disc = m[1]
                     .mul(&m[1])
                     .sub(&m[2].mul(&m[0]).scale(&ring.from_i64(4)));
+                // its shape (zero, a monomial or not) is read from the terms present: over
+                // a ball field each must be certainly non-zero
+                for (_, c) in disc.terms() {
+                    ZeroTest::EXACT.is_zero_checked(
+                        &ring,
+                        c,
+                        Magnitude::ONE,
+                        "a term of the discriminant of the Newton polynomial",
+                    )?;
+                }
                 if disc.is_zero() {
                     unresolved.push(unresolved_here(
                         "a double root of the Newton polynomial: needs the next Newton polygon (not implemented)".into(),

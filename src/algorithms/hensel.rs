@@ -30,7 +30,9 @@ use std::collections::BTreeMap;
 /// that `test` finds negligible (relative to the larger input's max-norm) end the sequence.
 ///
 /// # Errors
-/// When both inputs are zero.
+/// When both inputs are zero; [`Error::InsufficientPrecision`] over a ball field when a
+/// remainder is neither certainly negligible nor certainly not, or a leading coefficient to
+/// divide by contains zero.
 pub fn extended_euclid<F: Field>(
     a: &DensePoly<F>,
     b: &DensePoly<F>,
@@ -47,11 +49,9 @@ pub fn extended_euclid<F: Field>(
     let (mut s0, mut s1) = (one.clone(), zero.clone());
     let (mut t0, mut t1) = (zero, one);
     loop {
-        let negligible = r1
-            .coeffs()
-            .iter()
-            .all(|c| test.is_negligible(&ring, c, norm));
-        if negligible {
+        // a ball remainder that may or may not be negligible stops the sequence with an
+        // error: its degree (and so the gcd) is not decided at this precision
+        if test.all_zero_checked(&ring, r1.coeffs(), norm, "a Euclidean remainder")? {
             break;
         }
         let (q, r) = r0.div_rem(&r1)?;
@@ -206,7 +206,8 @@ fn univariate_to_multi<F: Field>(p: &DensePoly<F>, vars: &Vars) -> MultiPoly<F> 
 ///
 /// # Errors
 /// When a variable is neither X nor a parameter, F's leading coefficient in X is not a
-/// constant, the factors do not multiply to F(X, 0), or they are not coprime.
+/// constant, the factors do not multiply to F(X, 0), or they are not coprime;
+/// [`Error::InsufficientPrecision`] over a ball field when these cannot be decided.
 pub fn hensel_lift<F: Field>(
     f: &MultiPoly<F>,
     x: &str,
@@ -241,11 +242,7 @@ pub fn hensel_lift<F: Field>(
             f0.degree()
         )));
     }
-    if !defect
-        .coeffs()
-        .iter()
-        .all(|c| test.is_negligible(&ring, c, norm0))
-    {
+    if !test.all_zero_checked(&ring, defect.coeffs(), norm0, "the defect F(X, 0) − ∏ Gi")? {
         return Err(Error::invalid(format!(
             "the initial factors do not multiply to F(X, 0) (defect of max-norm {} relative to {})",
             defect.norm_max(),

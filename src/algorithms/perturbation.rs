@@ -245,12 +245,13 @@ fn refine_simple_root<F: Field>(
             if f.is_zero(&d) {
                 break;
             }
-            let step = f.div(&p.eval(&z), &d);
+            // on midpoints (see `Ring::midpoint`): ball radii must not pile up over the steps
+            let step = f.midpoint(&f.try_div(&p.eval(&z), &d)?);
             let ms = f.magnitude(&step);
             if it > 2 && prev.is_some_and(|pm| ms > pm) {
                 break; // rounding noise: the previous iterate was as good as it gets
             }
-            z = f.sub(&z, &step);
+            z = f.midpoint(&f.sub(&z, &step));
             if f.is_zero(&step) || stop.is_negligible(&f, &step, f.magnitude(&z)) {
                 break;
             }

@@ -101,7 +101,8 @@ fn eval_at_series<F: Field>(
 ///
 /// # Errors
 /// [`Error::InvalidInput`] when ζ is not (close to) a root or the root is not simple; over an
-/// exact field ζ must be an exact root.
+/// exact field ζ must be an exact root. Over a ball field, [`Error::InsufficientPrecision`]
+/// when the residual or the derivative cannot be decided at the working precision.
 pub fn refine_simple_root<F: Field>(
     g: &DensePoly<F>,
     approx: &F::Element,
@@ -112,13 +113,16 @@ pub fn refine_simple_root<F: Field>(
     let deg = g.degree().unwrap_or(0);
     let tol = ZeroTest::rounding(&ring, 8.0 * (deg as f64 + 1.0));
     if !ring.is_exact() {
+        // Newton on midpoints: over a ball field the iterate's radius would otherwise grow
+        // with every step; the final checks below are done with the balls
         for _ in 0..200 {
             let d = dg.eval(&z);
             if ring.is_zero(&d) {
                 break;
             }
-            let step = ring.div(&g.eval(&z), &d);
-            z = ring.sub(&z, &step);
+            let step = ring.try_div(&g.eval(&z), &d)?;
+            z = ring.midpoint(&ring.sub(&z, &step));
+            let step = ring.midpoint(&step);
             if tol.is_negligible(&ring, &step, ring.magnitude(&z).max(Magnitude::pow2(-60))) {
                 break;
             }
@@ -133,7 +137,7 @@ pub fn refine_simple_root<F: Field>(
         .fold(Magnitude::ZERO, |a, b| a + b);
     let residual = g.eval(&z);
     let root_test = ZeroTest::rounding(&ring, 64.0 * (deg as f64 + 1.0));
-    if !root_test.is_negligible(&ring, &residual, scale) {
+    if !root_test.is_zero_checked(&ring, &residual, scale, "the residual F(ζ, u0)")? {
         return Err(Error::invalid(format!(
             "{} is not a root of F(X, u0) (|F| = {} relative to {})",
             ring.to_string(approx),
@@ -149,7 +153,7 @@ pub fn refine_simple_root<F: Field>(
         .map(|(i, c)| ring.magnitude(c) * ring.magnitude(&z).powf(i as f64))
         .fold(Magnitude::ZERO, |a, b| a + b);
     let simple_test = ZeroTest::rounding(&ring, 1e6 * (deg as f64 + 1.0));
-    if ring.is_zero(&d) || simple_test.is_negligible(&ring, &d, dscale) {
+    if ring.is_zero(&d) || simple_test.is_zero_checked(&ring, &d, dscale, "F_X(ζ, u0)")? {
         return Err(Error::invalid(format!(
             "the root {} of F(X, u0) is not simple (F_X vanishes there): its expansion is not a Taylor series",
             ring.to_string(&z)

@@ -405,7 +405,7 @@ fn factor_roots<F: RealField>(f: &DensePoly<F>) -> Result<Vec<Centre<F>>> {
     match f.degree() {
         None | Some(0) => Ok(Vec::new()),
         Some(1) => {
-            let r = field.neg(&field.div(&f.coeff(0), &f.coeff(1)));
+            let r = field.neg(&field.try_div(&f.coeff(0), &f.coeff(1))?);
             Ok(vec![Centre::real(&field, r)])
         }
         Some(_) => {

@@ -39,9 +39,7 @@ mod num_rational;
 mod rational;
 mod zero_test;
 
-pub use ball::{
-    BallF64Field, BallMpfrField, F64Ball, MpfrBall, with_increasing_precision,
-};
+pub use ball::{BallF64Field, BallMpfrField, F64Ball, MpfrBall, with_increasing_precision};
 pub use complex::{ComplexF64Field, ComplexMpfrField};
 pub use f64_field::F64Field;
 pub use magnitude::Magnitude;
@@ -152,6 +150,12 @@ pub trait Ring: Clone + fmt::Debug + PartialEq + Send + Sync + 'static {
     /// A bound on the error already carried by `a` (a ball's radius); zero for point values.
     fn error_radius(&self, _a: &Self::Element) -> Magnitude {
         Magnitude::ZERO
+    }
+    /// `a` without its error radius: a ball's midpoint as an exact ball; `a` itself for point
+    /// values. Iterations that refine an approximation (Newton steps) use it so that radii do
+    /// not accumulate over the iterations.
+    fn midpoint(&self, a: &Self::Element) -> Self::Element {
+        a.clone()
     }
 
     /// Writes `a` in the text syntax of [`crate::poly::parse`], such that parsing it back

@@ -165,6 +165,43 @@ impl ZeroTest {
         }
     }
 
+    /// Whether **all** of `elems` are negligible, for algorithms that must not guess:
+    /// `Ok(true)` when every decision is [`Decision::Zero`], `Ok(false)` as soon as one is
+    /// [`Decision::NonZero`].
+    ///
+    /// # Errors
+    /// [`Error::InsufficientPrecision`] when no element is `NonZero` but some are
+    /// `Undecided`.
+    pub fn all_zero_checked<'a, R: Ring>(
+        &self,
+        ring: &R,
+        elems: impl IntoIterator<Item = &'a R::Element>,
+        reference: Magnitude,
+        what: &str,
+    ) -> Result<bool> {
+        let mut undecided = None;
+        for a in elems {
+            match self.decide(ring, a, reference) {
+                Decision::NonZero => return Ok(false),
+                Decision::Undecided => {
+                    undecided.get_or_insert(a);
+                }
+                Decision::Zero => {}
+            }
+        }
+        match undecided {
+            None => Ok(true),
+            Some(a) => Err(insufficient_precision(
+                ring,
+                format!(
+                    "whether {what} is zero (a coefficient {} with error radius {})",
+                    ring.to_string(a),
+                    ring.error_radius(a)
+                ),
+            )),
+        }
+    }
+
     /// True only when the decision is [`Decision::Zero`].
     pub fn is_negligible<R: Ring>(&self, ring: &R, a: &R::Element, reference: Magnitude) -> bool {
         self.decide(ring, a, reference) == Decision::Zero

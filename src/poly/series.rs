@@ -182,12 +182,17 @@ impl<R: Field> Series<R> {
     /// each step (O(M(N)) overall).
     ///
     /// # Errors
-    /// [`Error::DivisionByZero`] when the constant term is exactly zero.
+    /// [`Error::DivisionByZero`] when the constant term is exactly zero;
+    /// [`Error::InsufficientPrecision`] when it is a ball containing zero.
     pub fn inv(&self) -> Result<Self> {
         let r = self.ring().clone();
         let c0 = self.poly.constant_term();
-        let g0 = r.try_inv(&c0).map_err(|_| {
-            Error::DivisionByZero(": a power series with zero constant term has no inverse".into())
+        let g0 = r.try_inv(&c0).map_err(|e| match e {
+            Error::DivisionByZero(_) => Error::DivisionByZero(
+                ": a power series with zero constant term has no inverse".into(),
+            ),
+            // a ball constant term that contains zero: undecided, not a division by zero
+            other => other,
         })?;
         let vars = self.vars().clone();
         let mut g = self.like(MultiPoly::constant(r.clone(), vars.clone(), g0), 0);

@@ -91,7 +91,10 @@ mod tests {
             calls += 1;
             f.try_inv(&eps_minus_one(&f, 1000))
         });
-        assert!(matches!(r, Err(Error::InsufficientPrecision { bits: 150, .. })));
+        assert!(matches!(
+            r,
+            Err(Error::InsufficientPrecision { bits: 150, .. })
+        ));
         assert_eq!(calls, 3); // 53, 106, 150
         let r = with_increasing_precision(53, 150, |f| f.try_inv(&f.zero()));
         assert!(matches!(r, Err(Error::DivisionByZero(_))));

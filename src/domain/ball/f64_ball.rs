@@ -199,10 +199,7 @@ impl BallF64Field {
             Ordering::Greater => None,
             Ordering::Equal => {
                 // [0, 2·mid] inside [h ± h], h ≥ √(2·mid)/2
-                let half = m
-                    .plus(a.rad)
-                    .sqrt_up()
-                    .mul_up(Magnitude::pow2(-1));
+                let half = m.plus(a.rad).sqrt_up().mul_up(Magnitude::pow2(-1));
                 let h = half.to_f64_up();
                 Some(F64Ball::new(h, Magnitude::from_f64(h)))
             }
@@ -326,11 +323,7 @@ impl Ring for BallF64Field {
     fn mul_add_assign(&self, acc: &mut F64Ball, a: &F64Ball, b: &F64Ball) {
         let (p, e1) = two_prod(a.mid, b.mid);
         let (s, e2) = two_sum(acc.mid, p);
-        let rad = acc
-            .rad
-            .plus(Self::product_radius(a, b))
-            .plus(e1)
-            .plus(e2);
+        let rad = acc.rad.plus(Self::product_radius(a, b)).plus(e1).plus(e2);
         *acc = F64Ball::new(s, rad);
     }
     fn is_zero(&self, a: &F64Ball) -> bool {
@@ -348,6 +341,10 @@ impl Ring for BallF64Field {
     }
     fn error_radius(&self, a: &F64Ball) -> Magnitude {
         a.rad
+    }
+    /// The exact midpoint (radius zero; infinite for a non-finite midpoint).
+    fn midpoint(&self, a: &F64Ball) -> F64Ball {
+        F64Ball::exact(a.mid)
     }
     /// The midpoint, as [`crate::domain::F64Field`] prints it (the radius is not printed; use
     /// [`F64Ball::to_string_with_radius`]).
@@ -396,7 +393,10 @@ impl ConvertExact for BallF64Field {
     /// [`Error::NotRepresentable`] for a non-finite midpoint.
     fn to_rational_parts(&self, a: &F64Ball) -> Result<(Rational, Rational)> {
         let re = Rational::from_f64(a.mid).ok_or_else(|| {
-            Error::NotRepresentable(format!("the ball {} is not finite", a.to_string_with_radius()))
+            Error::NotRepresentable(format!(
+                "the ball {} is not finite",
+                a.to_string_with_radius()
+            ))
         })?;
         Ok((re, Rational::new()))
     }
@@ -488,8 +488,14 @@ mod tests {
             f.try_inv(&z),
             Err(Error::InsufficientPrecision { bits: 53, .. })
         ));
-        assert!(matches!(f.try_inv(&f.zero()), Err(Error::DivisionByZero(_))));
-        assert!(f.try_div(&f.one(), &F64Ball::new(2.0, Magnitude::from_f64(2.0))).is_err());
+        assert!(matches!(
+            f.try_inv(&f.zero()),
+            Err(Error::DivisionByZero(_))
+        ));
+        assert!(
+            f.try_div(&f.one(), &F64Ball::new(2.0, Magnitude::from_f64(2.0)))
+                .is_err()
+        );
     }
 
     #[test]
@@ -526,7 +532,9 @@ mod tests {
         // correct rounding into the subnormal range (no double rounding)
         // (1/2 + 2^-60) ulp: a 53-bit rounding first would make it an exact tie (→ 0)
         let ulp = Rational::from((1, rug::Integer::from(1) << 1074));
-        let r = Rational::from(&ulp * (Rational::from((1, 2)) + Rational::from((1, rug::Integer::from(1) << 60))));
+        let r = Rational::from(
+            &ulp * (Rational::from((1, 2)) + Rational::from((1, rug::Integer::from(1) << 60))),
+        );
         let b = f.from_rational(&r);
         assert_eq!(b.mid(), 2f64.powi(-1074));
         assert!(b.contains(&r));

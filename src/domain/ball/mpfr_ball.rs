@@ -202,17 +202,26 @@ impl BallMpfrField {
     /// assert!(narrow.contains(&rug::Rational::from((1, 3))));
     /// ```
     pub fn round_ball(&self, x: &MpfrBall) -> MpfrBall {
-        self.ball(Float::with_val_round(self.prec, &x.mid, Round::Nearest), x.rad)
+        self.ball(
+            Float::with_val_round(self.prec, &x.mid, Round::Nearest),
+            x.rad,
+        )
     }
 
     /// An f64 ball as a ball of this field (exact for `prec ≥ 53`).
     pub fn from_f64_ball(&self, x: &F64Ball) -> MpfrBall {
-        self.ball(Float::with_val_round(self.prec, x.mid(), Round::Nearest), x.rad())
+        self.ball(
+            Float::with_val_round(self.prec, x.mid(), Round::Nearest),
+            x.rad(),
+        )
     }
 
     /// The ball enclosing an MPFR point value (exact when `x` fits in `prec` bits).
     pub fn from_point(&self, x: &Float) -> MpfrBall {
-        self.ball(Float::with_val_round(self.prec, x, Round::Nearest), Magnitude::ZERO)
+        self.ball(
+            Float::with_val_round(self.prec, x, Round::Nearest),
+            Magnitude::ZERO,
+        )
     }
 
     /// Checks that `b` does not contain zero and returns lower bounds of `|mid|` and of
@@ -324,10 +333,16 @@ impl Ring for BallMpfrField {
         MpfrBall::exact(Float::with_val(self.prec, 1))
     }
     fn from_i64(&self, n: i64) -> MpfrBall {
-        self.ball(Float::with_val_round(self.prec, n, Round::Nearest), Magnitude::ZERO)
+        self.ball(
+            Float::with_val_round(self.prec, n, Round::Nearest),
+            Magnitude::ZERO,
+        )
     }
     fn from_rational(&self, q: &Rational) -> MpfrBall {
-        self.ball(Float::with_val_round(self.prec, q, Round::Nearest), Magnitude::ZERO)
+        self.ball(
+            Float::with_val_round(self.prec, q, Round::Nearest),
+            Magnitude::ZERO,
+        )
     }
     fn add(&self, a: &MpfrBall, b: &MpfrBall) -> MpfrBall {
         self.ball(
@@ -348,7 +363,10 @@ impl Ring for BallMpfrField {
         )
     }
     fn neg(&self, a: &MpfrBall) -> MpfrBall {
-        self.ball(Float::with_val_round(self.prec, -&a.mid, Round::Nearest), a.rad)
+        self.ball(
+            Float::with_val_round(self.prec, -&a.mid, Round::Nearest),
+            a.rad,
+        )
     }
     fn mul_add_assign(&self, acc: &mut MpfrBall, a: &MpfrBall, b: &MpfrBall) {
         // one fused rounding of acc + a·b
@@ -375,6 +393,10 @@ impl Ring for BallMpfrField {
     }
     fn error_radius(&self, a: &MpfrBall) -> Magnitude {
         a.rad
+    }
+    /// The midpoint rounded to the field's precision, with only that rounding as radius.
+    fn midpoint(&self, a: &MpfrBall) -> MpfrBall {
+        self.from_point(&a.mid)
     }
     /// The midpoint at the field's precision (see [`crate::domain::MpfrField`]); the radius is
     /// not printed (use [`MpfrBall::to_string_with_radius`]).
@@ -427,7 +449,10 @@ impl ConvertExact for BallMpfrField {
     /// [`Error::NotRepresentable`] for a non-finite midpoint.
     fn to_rational_parts(&self, a: &MpfrBall) -> Result<(Rational, Rational)> {
         let re = a.mid.to_rational().ok_or_else(|| {
-            Error::NotRepresentable(format!("the ball {} is not finite", a.to_string_with_radius()))
+            Error::NotRepresentable(format!(
+                "the ball {} is not finite",
+                a.to_string_with_radius()
+            ))
         })?;
         Ok((re, Rational::new()))
     }
@@ -532,7 +557,10 @@ mod tests {
             f.try_div(&f.one(), &z),
             Err(Error::InsufficientPrecision { .. })
         ));
-        assert!(matches!(f.try_inv(&f.zero()), Err(Error::DivisionByZero(_))));
+        assert!(matches!(
+            f.try_inv(&f.zero()),
+            Err(Error::DivisionByZero(_))
+        ));
         // touching zero: |mid| = rad
         let touch = MpfrBall::new(Float::with_val(64, 0.5), Magnitude::from_f64(0.5));
         assert!(touch.contains_zero());
@@ -544,7 +572,10 @@ mod tests {
         let f = BallMpfrField::new(64);
         assert!(f.from_f64(f64::NAN).is_err());
         assert!(f.from_f64(f64::INFINITY).is_err());
-        let inf = MpfrBall::new(Float::with_val(64, rug::float::Special::Infinity), Magnitude::ZERO);
+        let inf = MpfrBall::new(
+            Float::with_val(64, rug::float::Special::Infinity),
+            Magnitude::ZERO,
+        );
         assert!(inf.rad().is_infinite());
         assert!(matches!(f.try_inv(&inf), Err(Error::NotRepresentable(_))));
         assert!(f.to_rational(&inf).is_err());
