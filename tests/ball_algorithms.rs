@@ -20,7 +20,7 @@ fn q(n: i64, d: u64) -> Rational {
 /// `exact ∈ x` for a ball, decided exactly.
 fn contains<F: RealField>(f: &F, x: &F::Element, exact: &Rational) -> bool {
     match (f.to_rational(x), f.error_radius(x).to_rational()) {
-        (Ok(m), Some(r)) => Rational::from(exact - m).abs() <= r,
+        (Ok(m), Some(r)) => (exact - m).abs() <= r,
         _ => false,
     }
 }
@@ -183,7 +183,7 @@ fn series_roots_over_balls() {
     .unwrap();
     // the same numbers as MPFR (to a few ulps), with small radii
     for ((_, cb), (_, cm)) in r.series.to_poly().terms().zip(rm.series.to_poly().terms()) {
-        let d = Rational::from(b.to_rational(cb).unwrap() - m.to_rational(cm).unwrap()).abs();
+        let d = (b.to_rational(cb).unwrap() - m.to_rational(cm).unwrap()).abs();
         assert!(
             Magnitude::from_rational(&d) <= Magnitude::pow2(-120),
             "{}",

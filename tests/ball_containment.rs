@@ -58,8 +58,7 @@ fn assert_encloses<F: RealField>(ring: &F, x: &F::Element, exact: &Rational, wha
 fn assert_tight<F: RealField>(ring: &F, x: &F::Element, propagated: &Rational, what: &str) {
     let (m, r) = mid_rad(ring, x).unwrap_or_else(|| panic!("{what}: an infinite ball"));
     let u = ring.unit_roundoff().to_rational().unwrap();
-    let bound =
-        Rational::from(propagated * 4u32) + Rational::from(&u * m.abs() * 4u32) + pow2(-1070);
+    let bound = Rational::from(propagated * 4u32) + (&u * m.abs() * 4u32) + pow2(-1070);
     assert!(
         r <= bound,
         "{what} in {}: radius {} is far above the propagated {}",
@@ -75,7 +74,7 @@ fn points(m: &Rational, r: &Rational, t: &Rational) -> Vec<Rational> {
         Rational::from(m - r),
         Rational::from(m + r),
         m.clone(),
-        Rational::from(m + Rational::from(r * t)),
+        (m + Rational::from(r * t)),
     ]
 }
 
@@ -128,18 +127,11 @@ fn check_all<F: RealField + SquareRoots>(
             assert_encloses(ring, &diff, &Rational::from(x - y), "a − b");
             assert_encloses(ring, &prod, &Rational::from(x * y), "a·b");
             for z in &pc {
-                assert_encloses(
-                    ring,
-                    &fused,
-                    &Rational::from(z + Rational::from(x * y)),
-                    "c + a·b",
-                );
+                assert_encloses(ring, &fused, &(z + Rational::from(x * y)), "c + a·b");
             }
         }
     }
-    let ab_prop = Rational::from(ma.clone().abs() * &rb)
-        + Rational::from(mb.clone().abs() * &ra)
-        + Rational::from(&ra * &rb);
+    let ab_prop = (ma.clone().abs() * &rb) + (mb.clone().abs() * &ra) + Rational::from(&ra * &rb);
     if ring.to_rational(&sum).is_ok() {
         assert_tight(ring, &sum, &Rational::from(&ra + &rb), "a + b");
         assert_tight(ring, &diff, &Rational::from(&ra + &rb), "a − b");
@@ -150,7 +142,7 @@ fn check_all<F: RealField + SquareRoots>(
     if ring.to_rational(&fused).is_ok() {
         // the f64 version rounds a·b before the sum: allow u·|a·b| for that rounding
         let u = ring.unit_roundoff().to_rational().unwrap();
-        let extra = Rational::from(&u * Rational::from(&ma * &mb).abs());
+        let extra = &u * Rational::from(&ma * &mb).abs();
         assert_tight(
             ring,
             &fused,
@@ -164,7 +156,7 @@ fn check_all<F: RealField + SquareRoots>(
     let power = ring.pow(a, n);
     for x in &pa {
         assert_encloses(ring, &neg, &Rational::from(-x), "−a");
-        assert_encloses(ring, &abs, &Rational::from(x.clone().abs()), "|a|");
+        assert_encloses(ring, &abs, &x.clone().abs(), "|a|");
         let xn = if n == 0 {
             Rational::from(1)
         } else {
@@ -232,7 +224,7 @@ fn check_division<F: RealField>(
                     }
                     Error::InsufficientPrecision { .. } => {
                         // contains zero, or touches it within the 2^-50 slack of the test
-                        let slack = Rational::from(rb * (Rational::from(1) + pow2(-50)));
+                        let slack = rb * (Rational::from(1) + pow2(-50));
                         assert!(
                             mb.clone().abs() <= slack,
                             "refused to invert a ball away from zero"
@@ -376,8 +368,8 @@ proptest! {
             let next_up = Rational::from_f64(y.mid().next_up()).unwrap();
             let next_down = Rational::from_f64(y.mid().next_down()).unwrap();
             let err = Rational::from(&q - &m).abs();
-            prop_assert!(err <= Rational::from(&q - next_up).abs());
-            prop_assert!(err <= Rational::from(&q - next_down).abs());
+            prop_assert!(err <= (&q - next_up).abs());
+            prop_assert!(err <= (&q - next_down).abs());
         }
     }
 

@@ -280,7 +280,7 @@ fn zero_test_policy_is_exact_for_q_and_thresholded_for_floats() {
 /// `exact ∈ x` for a ball element, decided exactly.
 fn ball_contains<F: RealField>(ring: &F, x: &F::Element, exact: &Rational) -> bool {
     match (ring.to_rational(x), ring.error_radius(x).to_rational()) {
-        (Ok(m), Some(r)) => Rational::from(exact - m).abs() <= r,
+        (Ok(m), Some(r)) => (exact - m).abs() <= r,
         _ => false, // these small inputs never overflow
     }
 }
@@ -305,7 +305,7 @@ fn check_ball_axioms<F: RealField>(ring: &F, q: &[Rational; 3]) {
     let prod = Rational::from(qa * qb) * qc;
     has(&ring.mul(&ring.mul(&a, &b), &c), prod.clone(), "(ab)c");
     has(&ring.mul(&a, &ring.mul(&b, &c)), prod, "a(bc)");
-    let dist = Rational::from(qa * Rational::from(qb + qc));
+    let dist = qa * Rational::from(qb + qc);
     has(&ring.mul(&a, &ring.add(&b, &c)), dist.clone(), "a(b+c)");
     has(
         &ring.add(&ring.mul(&a, &b), &ring.mul(&a, &c)),

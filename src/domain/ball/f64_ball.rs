@@ -532,9 +532,7 @@ mod tests {
         // correct rounding into the subnormal range (no double rounding)
         // (1/2 + 2^-60) ulp: a 53-bit rounding first would make it an exact tie (→ 0)
         let ulp = Rational::from((1, rug::Integer::from(1) << 1074));
-        let r = Rational::from(
-            &ulp * (Rational::from((1, 2)) + Rational::from((1, rug::Integer::from(1) << 60))),
-        );
+        let r = ulp * (Rational::from((1, 2)) + Rational::from((1, rug::Integer::from(1) << 60)));
         let b = f.from_rational(&r);
         assert_eq!(b.mid(), 2f64.powi(-1074));
         assert!(b.contains(&r));
