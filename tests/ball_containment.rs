@@ -581,3 +581,67 @@ fn bad_inputs_are_errors() {
             .is_err()
     );
 }
+
+// ---------------------------------------------------------------------------------------
+// the directed magnitude operations the radii rest on, against exact rationals
+
+fn magnitude() -> impl Strategy<Value = Magnitude> {
+    (0.5f64..1.0, -1200i64..=1200, 0u8..8).prop_map(|(m, e, z)| {
+        if z == 0 {
+            Magnitude::ZERO
+        } else {
+            Magnitude::from_parts(m, e)
+        }
+    })
+}
+
+fn exact(m: Magnitude) -> Rational {
+    m.to_rational().expect("finite")
+}
+
+proptest! {
+    #![proptest_config(common::config(4.0))]
+
+    /// `add_up`, `mul_up`, `div_up`, `sqrt_up` bound the exact result from above,
+    /// `sub_down`, `mul_down`, `div_down`, `sqrt_down` from below; the float conversions are
+    /// upper bounds; `cmp_abs_float` is exact.
+    #[test]
+    fn magnitude_directed_operations_are_rigorous(
+        a in magnitude(),
+        b in magnitude(),
+        q in scaled_rational(-1100..=1100),
+        prec_i in 0usize..PRECS.len(),
+    ) {
+        let (qa, qb) = (exact(a), exact(b));
+        prop_assert!(exact(a.add_up(b)) >= Rational::from(&qa + &qb));
+        prop_assert!(exact(a.add_down(b)) <= Rational::from(&qa + &qb));
+        prop_assert!(exact(a.mul_up(b)) >= Rational::from(&qa * &qb));
+        prop_assert!(exact(a.mul_down(b)) <= Rational::from(&qa * &qb));
+        let d = Rational::from(&qa - &qb);
+        prop_assert!(exact(a.sub_down(b)) <= d.clone().max(Rational::new()));
+        if !b.is_zero() {
+            prop_assert!(exact(a.div_up(b)) >= Rational::from(&qa / &qb));
+            prop_assert!(exact(a.div_down(b)) <= Rational::from(&qa / &qb));
+        }
+        let s = exact(a.sqrt_up());
+        prop_assert!(Rational::from(&s * &s) >= qa);
+        let s = exact(a.sqrt_down());
+        prop_assert!(Rational::from(&s * &s) <= qa);
+        prop_assert!(exact(Magnitude::from_rational_up(&q)) >= q.clone().abs());
+        prop_assert!(exact(Magnitude::from_rational_down(&q)) <= q.clone().abs());
+        let x = Float::with_val(PRECS[prec_i], &q);
+        let xq = x.to_rational().unwrap().abs();
+        prop_assert!(exact(Magnitude::from_float_up(&x)) >= xq);
+        prop_assert!(exact(Magnitude::from_float_down(&x)) <= xq);
+        let ord = a.cmp_abs_float(&x).unwrap();
+        prop_assert_eq!(ord, qa.cmp(&xq));
+        // Magnitude → float / f64, rounded up
+        let up = a.to_float_up(PRECS[prec_i]);
+        prop_assert!(up.is_infinite() || up.to_rational().unwrap() >= qa);
+        let up = a.to_f64_up();
+        prop_assert!(up.is_infinite() || Rational::from_f64(up).unwrap() >= qa);
+        if PRECS[prec_i] >= 53 {
+            prop_assert_eq!(a.to_float_up(PRECS[prec_i]).to_rational().unwrap(), qa.clone());
+        }
+    }
+}

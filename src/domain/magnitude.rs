@@ -3,8 +3,13 @@
 //!
 //! Zero tests and norms must work for MPFR values far outside the f64 range (1e-400 is an
 //! ordinary number at 1000 bits), so magnitudes are kept as `m · 2^e` with an f64 mantissa
-//! `0.5 ≤ m < 1` and an `i64` exponent. The arithmetic on magnitudes is approximate (about
-//! 53 bits): they steer decisions and report sizes, they never enter an exact result.
+//! `0.5 ≤ m < 1` and an `i64` exponent. The plain arithmetic on magnitudes is approximate
+//! (about 53 bits): it steers decisions and reports sizes, it never enters an exact result.
+//! The directed operations (`add_up`, `mul_up`, `div_up`, `sqrt_up`, `sub_down`, the `_up` /
+//! `_down` conversions) are rigorous bounds and carry the radii of the ball fields; they are
+//! checked against exact rational arithmetic in `tests/ball_containment.rs`. Their limits:
+//! exponents are `i64` and saturate (never reached from MPFR or f64 values), and
+//! [`Magnitude::to_rational`] gives `None` for exponents beyond ±2^32.
 
 use std::cmp::Ordering;
 use std::fmt;

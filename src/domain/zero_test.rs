@@ -11,6 +11,11 @@
 //! * `|a| > t + r` → [`Decision::NonZero`],
 //! * otherwise → [`Decision::Undecided`] (only possible when `r > 0`).
 //!
+//! For a ball (`r > 0`) both comparisons are made with upward-rounded magnitudes, so that
+//! `Zero` and `NonZero` hold for every number in the ball. Algorithms that must not guess
+//! use [`ZeroTest::is_zero_checked`] / [`ZeroTest::all_zero_checked`], which turn
+//! `Undecided` into [`Error::InsufficientPrecision`].
+//!
 //! The reference norm `N` is always the **max-norm (largest coefficient magnitude, `‖·‖∞`)
 //! of the object the coefficient belongs to** — the polynomial being trimmed, or the
 //! operands whose combination produced the value (for a cancellation `a − b`, `max(|a|, |b|)`).
