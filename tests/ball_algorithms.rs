@@ -234,3 +234,30 @@ fn hensel_series_over_balls() {
         r.err()
     );
 }
+
+proptest::proptest! {
+    #![proptest_config(common::config(0.5))]
+    /// The numerical algorithms (approximate GCD, approximate square-free decomposition, the
+    /// paper's decompositions, the Euclidean algorithm) may fail over balls, but never panic.
+    #[test]
+    fn numerical_algorithms_do_not_panic_on_balls(
+        a in common::dense_q_deg(1, 5),
+        b in common::dense_q_deg(1, 4),
+        bits_i in 0usize..4,
+    ) {
+        use hensel_lab::algorithms::approx_gcd::{ApproxGcdOptions, approx_gcd};
+        use hensel_lab::algorithms::sqf::{SqfOptions, approx_squarefree};
+        let p = a.mul(&b).mul(&b);
+        let f = BallMpfrField::new([2u32, 24, 64, 256][bits_i]);
+        let (af, bf, pf) = (a.change_field(&f).unwrap(), b.change_field(&f).unwrap(), p.change_field(&f).unwrap());
+        let _ = approx_gcd(&af, &bf, &ApproxGcdOptions::new(1e-6));
+        let _ = approx_squarefree(&pf, &SqfOptions::new(1e-6));
+        let _ = paper_decompositions(&pf);
+        let _ = extended_euclid(&af, &bf, &ZeroTest::rounding(&f, 64.0));
+        let g = BallF64Field;
+        let (ag, bg, pg) = (a.change_field(&g).unwrap(), b.change_field(&g).unwrap(), p.change_field(&g).unwrap());
+        let _ = approx_gcd(&ag, &bg, &ApproxGcdOptions::new(1e-6));
+        let _ = approx_squarefree(&pg, &SqfOptions::new(1e-6));
+        let _ = paper_decompositions(&pg);
+    }
+}

@@ -1167,7 +1167,10 @@ impl<F: RealField> Mgs<F> {
         }
         let dj = self.snap.apply(dot(&f, &a, &a));
         let dm = f.magnitude(&dj);
-        let dead = f.is_zero(&dj) || dm <= self.rel2 * a2;
+        // over a ball field a squared norm that is a ball containing zero cannot be told from
+        // a dependent column (and cannot be divided by): dead too (never for point fields,
+        // where only an exact zero fails to invert)
+        let dead = f.is_zero(&dj) || dm <= self.rel2 * a2 || f.try_inv(&dj).is_err();
         let rj = rj.into_iter().map(|c| self.snap.apply(c)).collect();
         self.q.push(if dead { Vec::new() } else { a });
         self.d.push(if dead { f.zero() } else { dj });

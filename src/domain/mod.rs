@@ -201,10 +201,11 @@ pub trait Field: Ring {
     /// `a / b` for a `b` known to be non-zero.
     ///
     /// # Panics
-    /// If `b` is exactly zero (a programmer error: test it first with a [`ZeroTest`]).
+    /// If `b` is exactly zero, or a ball containing zero (a programmer error: test it first
+    /// with a [`ZeroTest`], or use [`Field::try_div`]).
     fn div(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
         self.try_div(a, b)
-            .unwrap_or_else(|_| panic!("{}: division by an exact zero", self.name()))
+            .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
     }
 }
 
