@@ -30,7 +30,7 @@
 //! radii) are such fields: their zero tests answer `Undecided` when a ball straddles the
 //! threshold, and the algorithms turn that into [`Error::InsufficientPrecision`].
 
-mod ball;
+pub mod ball;
 mod complex;
 mod f64_field;
 mod magnitude;
