@@ -30,7 +30,7 @@
 //! radii) are such fields: their zero tests answer `Undecided` when a ball straddles the
 //! threshold, and the algorithms turn that into [`Error::InsufficientPrecision`].
 
-mod ball;
+pub mod ball;
 mod complex;
 mod f64_field;
 mod magnitude;
@@ -153,6 +153,12 @@ pub trait Ring: Clone + fmt::Debug + PartialEq + Send + Sync + 'static {
     fn error_radius(&self, _a: &Self::Element) -> Magnitude {
         Magnitude::ZERO
     }
+    /// `a` without its error radius: a ball's midpoint as an exact ball; `a` itself for point
+    /// values. Iterations that refine an approximation (Newton steps) use it so that radii do
+    /// not accumulate over the iterations.
+    fn midpoint(&self, a: &Self::Element) -> Self::Element {
+        a.clone()
+    }
 
     /// Writes `a` in the text syntax of [`crate::poly::parse`], such that parsing it back
     /// into this ring gives exactly `a`.
@@ -197,10 +203,11 @@ pub trait Field: Ring {
     /// `a / b` for a `b` known to be non-zero.
     ///
     /// # Panics
-    /// If `b` is exactly zero (a programmer error: test it first with a [`ZeroTest`]).
+    /// If `b` is exactly zero, or a ball containing zero (a programmer error: test it first
+    /// with a [`ZeroTest`], or use [`Field::try_div`]).
     fn div(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
         self.try_div(a, b)
-            .unwrap_or_else(|_| panic!("{}: division by an exact zero", self.name()))
+            .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
     }
 }
 

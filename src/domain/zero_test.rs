@@ -11,6 +11,11 @@
 //! * `|a| > t + r` → [`Decision::NonZero`],
 //! * otherwise → [`Decision::Undecided`] (only possible when `r > 0`).
 //!
+//! For a ball (`r > 0`) both comparisons are made with upward-rounded magnitudes, so that
+//! `Zero` and `NonZero` hold for every number in the ball. Algorithms that must not guess
+//! use [`ZeroTest::is_zero_checked`] / [`ZeroTest::all_zero_checked`], which turn
+//! `Undecided` into [`Error::InsufficientPrecision`].
+//!
 //! The reference norm `N` is always the **max-norm (largest coefficient magnitude, `‖·‖∞`)
 //! of the object the coefficient belongs to** — the polynomial being trimmed, or the
 //! operands whose combination produced the value (for a cancellation `a − b`, `max(|a|, |b|)`).
@@ -158,6 +163,43 @@ impl ZeroTest {
                 ring,
                 format!(
                     "whether {what} is zero ({} with error radius {})",
+                    ring.to_string(a),
+                    ring.error_radius(a)
+                ),
+            )),
+        }
+    }
+
+    /// Whether **all** of `elems` are negligible, for algorithms that must not guess:
+    /// `Ok(true)` when every decision is [`Decision::Zero`], `Ok(false)` as soon as one is
+    /// [`Decision::NonZero`].
+    ///
+    /// # Errors
+    /// [`Error::InsufficientPrecision`] when no element is `NonZero` but some are
+    /// `Undecided`.
+    pub fn all_zero_checked<'a, R: Ring>(
+        &self,
+        ring: &R,
+        elems: impl IntoIterator<Item = &'a R::Element>,
+        reference: Magnitude,
+        what: &str,
+    ) -> Result<bool> {
+        let mut undecided = None;
+        for a in elems {
+            match self.decide(ring, a, reference) {
+                Decision::NonZero => return Ok(false),
+                Decision::Undecided => {
+                    undecided.get_or_insert(a);
+                }
+                Decision::Zero => {}
+            }
+        }
+        match undecided {
+            None => Ok(true),
+            Some(a) => Err(insufficient_precision(
+                ring,
+                format!(
+                    "whether {what} is zero (a coefficient {} with error radius {})",
                     ring.to_string(a),
                     ring.error_radius(a)
                 ),
