@@ -53,6 +53,10 @@ pub struct Collision {
     pub kind: CollisionKind,
     /// Multiplicity of s* as a zero of the discriminant.
     pub multiplicity: usize,
+    /// The two roots at the expansion point (s = 0), as (re, im), whose continuations along
+    /// the tracking path are the colliding pair at s*: which roots meet there. `None` when
+    /// the tracking failed (a collision on the path) or s* = 0.
+    pub pair_start: Option<[(f64, f64); 2]>,
 }
 
 /// `G(X, u0 + s·v)` as a univariate polynomial in X with coefficients in Q[s].
@@ -214,23 +218,123 @@ pub fn collisions(
     per_direction: usize,
 ) -> Result<Vec<Collision>> {
     let g = shifted_univariate(f, x, params, point)?;
+    collisions_core(&g, None, params.len(), root, directions, per_direction, 0.0)
+}
+
+/// As [`collisions`], but the roots are tracked from `s0 = start·s*` instead of from the
+/// expansion point (`0 < start < 1`): for a polynomial with a multiple root at the
+/// expansion point (e.g. `F(X, 0) = X^m·Q(X)` after a cluster split), whose roots cannot be
+/// told apart there. `pair_start` then holds the colliding pair's roots at `s0`, and
+/// `involves_root` refers to the root nearest `root` at `s0`.
+///
+/// # Errors
+/// As [`collisions`]; when `start` is not in (0, 1).
+#[allow(clippy::too_many_arguments)]
+pub fn collisions_tracked_from(
+    f: &MultiPoly<RationalField>,
+    x: &str,
+    params: &[&str],
+    point: &[Rational],
+    root: (&Float, &Float),
+    directions: &[Vec<Rational>],
+    per_direction: usize,
+    start: f64,
+) -> Result<Vec<Collision>> {
+    if !(start > 0.0 && start < 1.0) {
+        return Err(Error::invalid(
+            "the start of the tracking must be in (0, 1)",
+        ));
+    }
+    let g = shifted_univariate(f, x, params, point)?;
+    collisions_core(
+        &g,
+        None,
+        params.len(),
+        root,
+        directions,
+        per_direction,
+        start,
+    )
+}
+
+/// Where a root of `f` meets a root of `g` along each direction (nearest first, at most
+/// `per_direction` per direction): the zeros of `Res_X(f, g)` along the line, with the
+/// meeting pair identified by tracking the roots of `f·g` (the `pair_start` of each
+/// [`Collision`]; `involves_root` refers to `root`, a root of `f·g` at the expansion point).
+/// Roots of two different exact factors are analytic through such a point, so every zero is
+/// reported as a [`CollisionKind::Crossing`] (with the multiplicity of the resultant's zero).
+/// This is much cheaper than [`collisions`] on the product, whose discriminant is large.
+///
+/// # Errors
+/// As [`collisions`]; when the resultant vanishes identically along a direction (a common
+/// factor).
+#[allow(clippy::too_many_arguments)]
+pub fn factor_crossings(
+    f: &MultiPoly<RationalField>,
+    g: &MultiPoly<RationalField>,
+    x: &str,
+    params: &[&str],
+    point: &[Rational],
+    root: (&Float, &Float),
+    directions: &[Vec<Rational>],
+    per_direction: usize,
+) -> Result<Vec<Collision>> {
+    let fu = shifted_univariate(f, x, params, point)?;
+    let gu = shifted_univariate(g, x, params, point)?;
+    collisions_core(
+        &fu,
+        Some(&gu),
+        params.len(),
+        root,
+        directions,
+        per_direction,
+        0.0,
+    )
+}
+
+/// The zeros of the discriminant of `g` (or of `Res(g, other)`) along each direction, with
+/// the colliding pair tracked among the roots of `g` (or of `g·other`) from `start·s*`.
+fn collisions_core(
+    g: &DensePoly<MultiPolyRing<RationalField>>,
+    other: Option<&DensePoly<MultiPolyRing<RationalField>>>,
+    nparams: usize,
+    root: (&Float, &Float),
+    directions: &[Vec<Rational>],
+    per_direction: usize,
+    start: f64,
+) -> Result<Vec<Collision>> {
     let field = ComplexMpfrField::new(TRACK_BITS);
     let zeta = Complex::with_val(TRACK_BITS, (root.0, root.1));
     let mut out = Vec::new();
     for v in directions {
-        if v.len() != params.len() || v.iter().all(|c| *c.numer() == 0) {
+        if v.len() != nparams || v.iter().all(|c| *c.numer() == 0) {
             return Err(Error::invalid(format!(
-                "a direction needs {} coordinates, not all zero",
-                params.len()
+                "a direction needs {nparams} coordinates, not all zero"
             )));
         }
-        let line = along_line(&g, v)?;
-        let disc = super::resultant::discriminant_resultant(&line)?;
-        if disc.is_zero() {
-            return Err(Error::invalid(
-                "the discriminant vanishes identically along this direction (F has a repeated factor)",
-            ));
-        }
+        let (line, disc) = match other {
+            None => {
+                let line = along_line(g, v)?;
+                let disc = super::resultant::discriminant_resultant(&line)?;
+                if disc.is_zero() {
+                    return Err(Error::invalid(
+                        "the discriminant vanishes identically along this direction (F has a repeated factor)",
+                    ));
+                }
+                (line, disc)
+            }
+            Some(h) => {
+                let a = along_line(g, v)?;
+                let b = along_line(h, v)?;
+                let res = super::resultant::resultant_sylvester(&a, &b)?;
+                if res.is_zero() {
+                    return Err(Error::invalid(
+                        "the resultant vanishes identically along this direction (a common factor)",
+                    ));
+                }
+                (a.mul(&b), res)
+            }
+        };
         let d = DensePoly::new(
             RationalField,
             (0..=disc.degree_in(0).unwrap_or(0))
@@ -262,12 +366,14 @@ pub fn collisions(
             // nearest other root: the tracked identities cannot swap
             let delta = 1e-3;
             let mut involves = false;
+            let mut pair_start = None;
             if distance > 0.0 {
                 let path = |t: f64| {
-                    let w = Complex::with_val(TRACK_BITS, (t, DETOUR * t * (1.0 - t)));
+                    let tt = start + (1.0 - start) * t;
+                    let w = Complex::with_val(TRACK_BITS, (tt, DETOUR * t * (1.0 - t)));
                     Complex::with_val(TRACK_BITS, &s_star * &w)
                 };
-                let start = complex_roots(&poly_at(&line, &field.zero(), &field))?;
+                let start = complex_roots(&poly_at(&line, &path(0.0), &field))?;
                 let Some(mine) = (0..start.len()).min_by(|&p, &q| {
                     dist(&start[p], &zeta)
                         .partial_cmp(&dist(&start[q], &zeta))
@@ -275,10 +381,17 @@ pub fn collisions(
                 }) else {
                     continue;
                 };
-                if let Some(end) = track_all(&line, &field, start, &path, 1.0 - delta)
+                let re_im = |z: &Complex| {
+                    (
+                        Float::with_val(64, z.real()).to_f64(),
+                        Float::with_val(64, z.imag()).to_f64(),
+                    )
+                };
+                if let Some(end) = track_all(&line, &field, start.clone(), &path, 1.0 - delta)
                     && let Some((a, b)) = closest_pair(&end)
                 {
                     involves = mine == a || mine == b;
+                    pair_start = Some([re_im(&start[a]), re_im(&start[b])]);
                 }
             } else {
                 let x_star = Complex::with_val(TRACK_BITS, &roots_star[i] + &roots_star[j]) / 2u32;
@@ -294,12 +407,13 @@ pub fn collisions(
                     Float::with_val(64, x_star.imag()),
                 ),
                 involves_root: involves,
-                kind: if zr.multiplicity % 2 == 1 {
+                kind: if other.is_none() && zr.multiplicity % 2 == 1 {
                     CollisionKind::BranchPoint
                 } else {
                     CollisionKind::Crossing
                 },
                 multiplicity: zr.multiplicity,
+                pair_start,
             });
         }
     }
