@@ -370,6 +370,39 @@ pub fn digits_lost<F: ConvertExact, R: ConvertExact>(
 /// exactly computed coefficient, or one correctly rounded) counts as −1.
 pub const LOSS_FLOOR: f64 = -1.0;
 
+/// `log10 max_α |a_α − b_α| / |b_α|` over the non-zero coefficients of `b` (a coefficient
+/// of `a` where `b` has none counts relative to `b`'s max-norm); `None` when equal.
+fn max_relative_deviation<F: ConvertExact, R: ConvertExact>(
+    a: &MultiPoly<F>,
+    b: &MultiPoly<R>,
+) -> Result<Option<f64>> {
+    let bits = 2200;
+    let am = coeff_map(a, bits)?;
+    let bm = coeff_map(b, bits)?;
+    let zero = Float::with_val(bits, 0);
+    let norm = bm
+        .values()
+        .map(|c| Float::with_val(bits, c.abs_ref()))
+        .fold(zero.clone(), |x, y| if y > x { y } else { x });
+    let mut worst: Option<f64> = None;
+    let keys: std::collections::BTreeSet<&Vec<u32>> = am.keys().chain(bm.keys()).collect();
+    for e in keys {
+        let x = am.get(e).unwrap_or(&zero);
+        let y = bm.get(e).unwrap_or(&zero);
+        let d = Float::with_val(bits, x - y).abs();
+        let scale = if y.is_zero() {
+            norm.clone()
+        } else {
+            Float::with_val(bits, y.abs_ref())
+        };
+        if let (Some(ld), Some(ls)) = (log10_float(&d), log10_float(&scale)) {
+            let r = ld - ls;
+            worst = Some(worst.map_or(r, |w| w.max(r)));
+        }
+    }
+    Ok(worst)
+}
+
 fn reference_bits_of<R: Ring>(p: &MultiPoly<R>) -> u32 {
     let u = p.ring().unit_roundoff();
     if u.is_zero() {
@@ -1259,14 +1292,7 @@ fn synthetic_case(
     let reference = lift_mpfr(&f.change_field(&rf)?)?;
     let growth = growth_of(&reference.factors[0], order, from, &["u"]);
     let closed = synthetic_closed_form(family, &eta, order);
-    let dev = digits_lost(&reference.factors[0], &closed, 1.0, order)?;
-    let closed_form_deviation = dev
-        .coefficientwise
-        .iter()
-        .chain(std::iter::once(&dev.degree0))
-        .flatten()
-        .copied()
-        .fold(None, |a: Option<f64>, x| Some(a.map_or(x, |a| a.max(x))));
+    let closed_form_deviation = max_relative_deviation(&reference.factors[0], &closed)?;
     let mut runs = Vec::new();
     if opts.f64_run {
         runs.push(measured_run(
@@ -1637,7 +1663,7 @@ pub fn problem_b(opts: &ProblemBOptions) -> Result<ProblemB> {
     let t0 = Instant::now();
     let input = aircraft_input()?;
     let t = Instant::now();
-    let found = if opts.branch_points {
+    let found = if opts.branch_points && !opts.multiplicities.is_empty() {
         aircraft_collisions(&input, &opts.crossing_axes)?
     } else {
         Vec::new()
