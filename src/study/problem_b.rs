@@ -98,10 +98,10 @@ pub struct ProblemBOptions {
     /// roots are located (the resultant `Res_X(Lat, Lon)`; ~0.2 s along alpha_m0, ~27 s along
     /// e_plus, so only alpha_m0 by default).
     pub crossing_axes: Vec<usize>,
-    /// Whether to locate the branch points along alpha_m0 of the polynomial the construction
-    /// actually factors, `F̃ = F − R` (the split drops the remainder R, so `F̃(X, 0) =
-    /// X^m·Q` exactly); ~3.5 s per cluster.
-    pub lifted_branch_points: bool,
+    /// The parameter axes (indices into [`PARAMS`]) along which the branch points of the
+    /// polynomial the construction actually factors, `F̃ = F − R`, are located (the split
+    /// drops the remainder R, so `F̃(X, 0) = X^m·Q` exactly); 1–3.5 s per axis and cluster.
+    pub lifted_axes: Vec<usize>,
     /// The separations `η = 10^(−j)` of the synthetic families, as the exponents j.
     pub synthetic_exponents: Vec<u32>,
     /// Order of the synthetic constructions.
@@ -116,8 +116,10 @@ pub struct ProblemBOptions {
 }
 
 impl Default for ProblemBOptions {
-    /// The full study: order 14, f64 and MPFR 53/64/113/256 against MPFR-1024, η = 1e-1 …
-    /// 1e-5 to order 12, Hensel series to order 12.
+    /// The study: order 14, f64 and MPFR 53/64/113/256 against MPFR-1024, branch points of
+    /// Lat and Lon along the three axes, crossings of Lat with Lon and branch points of
+    /// `F̃ = F − R` along alpha_m0, η = 1e-1 … 1e-5 to order 12, Hensel series to order 12
+    /// (about 15 s in release on two cores).
     fn default() -> Self {
         ProblemBOptions {
             order: 14,
@@ -128,7 +130,7 @@ impl Default for ProblemBOptions {
             fit_from: None,
             branch_points: true,
             crossing_axes: vec![0],
-            lifted_branch_points: true,
+            lifted_axes: vec![0],
             synthetic_exponents: vec![1, 2, 3, 4, 5],
             synthetic_order: 12,
             synthetic_bits: vec![53, 113],
@@ -139,6 +141,15 @@ impl Default for ProblemBOptions {
 }
 
 impl ProblemBOptions {
+    /// The default plus the branch points of `F̃` along e_plus and f_plus
+    /// ([`Self::lifted_axes`] = all three axes): about 70 s instead of 15 s.
+    pub fn full() -> Self {
+        ProblemBOptions {
+            lifted_axes: vec![0, 1, 2],
+            ..ProblemBOptions::default()
+        }
+    }
+
     /// A small version for tests (about a second in the test profile): order 5, one MPFR
     /// precision, η = 1e-1, 1e-2, no branch-point search.
     pub fn quick() -> Self {
@@ -151,7 +162,7 @@ impl ProblemBOptions {
             fit_from: None,
             branch_points: false,
             crossing_axes: Vec::new(),
-            lifted_branch_points: false,
+            lifted_axes: Vec::new(),
             synthetic_exponents: vec![1, 2],
             synthetic_order: 6,
             synthetic_bits: vec![53],
@@ -450,6 +461,12 @@ pub struct AxisGrowth {
     /// (a square-root branch point at distance d): `predicted_rate ·
     /// 10^(−1.5·slope of log10 k)`.
     pub predicted_fit_rate: Option<f64>,
+    /// |param*| of the nearest cluster–cofactor branch point on this axis of `F̃ = F − R`,
+    /// the polynomial the split actually factors (see [`ClusterSplit::lifted_branch_points`]).
+    pub lifted_branch_point_distance: Option<f64>,
+    /// `sqrt_branch_correction / lifted_branch_point_distance`: the fitted rate predicted by
+    /// that branch point.
+    pub lifted_predicted_fit_rate: Option<f64>,
     /// |param*| of the nearest crossing on this axis between a cluster root and a cofactor
     /// root (only on the [`ProblemBOptions::crossing_axes`] for crossings of Lat with Lon).
     pub crossing_distance: Option<f64>,
@@ -507,6 +524,8 @@ fn growth_of<F: Field>(p: &MultiPoly<F>, order: u32, from: u32, params: &[&str])
                     branch_point_distance: None,
                     predicted_rate: None,
                     predicted_fit_rate: None,
+                    lifted_branch_point_distance: None,
+                    lifted_predicted_fit_rate: None,
                     crossing_distance: None,
                 }
             })
@@ -597,12 +616,13 @@ pub struct ClusterSplit {
     pub nearest_branch_point: Option<BranchPoint>,
     /// The nearest cluster–cofactor crossing over the searched axes.
     pub nearest_crossing: Option<BranchPoint>,
-    /// The branch points along alpha_m0 of `F̃ = F − R`, the polynomial the split actually
-    /// factors (its cluster roots coincide at u = 0, so the pairs are tracked from
-    /// `s0 = 1e-6·s*`; a root counts as a cluster root there when it lies within half the
-    /// distance from the centre to the nearest cofactor root). Empty when not searched.
+    /// The branch points along [`ProblemBOptions::lifted_axes`] of `F̃ = F − R`, the
+    /// polynomial the split actually factors (its cluster roots coincide at u = 0, so the
+    /// pairs are tracked from `s0 = 1e-6·s*`; a root counts as a cluster root there when it
+    /// lies within half the distance from the centre to the nearest cofactor root; the 12
+    /// nearest per axis). Empty when not searched.
     pub lifted_branch_points: Vec<BranchPoint>,
-    /// The nearest cluster–cofactor branch point of F̃ on the alpha_m0 axis.
+    /// The nearest cluster–cofactor branch point of F̃ over the searched axes.
     pub nearest_lifted_branch_point: Option<BranchPoint>,
 }
 
@@ -1059,20 +1079,26 @@ fn aircraft_split(
             .cloned()
     };
     let correction = sqrt_branch_correction(from, order);
-    let lifted_branch_points = if opts.lifted_branch_points {
-        lifted_collisions(&fq, m, centre, &cofactor_roots)?
-    } else {
-        Vec::new()
+    let lifted_branch_points =
+        lifted_collisions(&fq, m, centre, &cofactor_roots, &opts.lifted_axes)?;
+    let nearest_lifted = |param: Option<&str>| {
+        lifted_branch_points
+            .iter()
+            .filter(|b| {
+                b.kind == "branch point"
+                    && b.membership == "cluster-cofactor"
+                    && param.is_none_or(|p| b.param == p)
+            })
+            .min_by(|a, b| a.distance.total_cmp(&b.distance))
+            .cloned()
     };
-    let nearest_lifted_branch_point = lifted_branch_points
-        .iter()
-        .filter(|b| b.kind == "branch point" && b.membership == "cluster-cofactor")
-        .min_by(|a, b| a.distance.total_cmp(&b.distance))
-        .cloned();
+    let nearest_lifted_branch_point = nearest_lifted(None);
     for ax in &mut cluster_factor.axes {
         ax.branch_point_distance = nearest("branch point", Some(&ax.param)).map(|b| b.distance);
         ax.predicted_rate = ax.branch_point_distance.map(|d| 1.0 / d);
         ax.predicted_fit_rate = ax.predicted_rate.map(|r| r * correction);
+        ax.lifted_branch_point_distance = nearest_lifted(Some(&ax.param)).map(|b| b.distance);
+        ax.lifted_predicted_fit_rate = ax.lifted_branch_point_distance.map(|d| correction / d);
         ax.crossing_distance = nearest("crossing", Some(&ax.param)).map(|b| b.distance);
     }
     Ok(ClusterSplit {
@@ -1113,26 +1139,27 @@ fn lifted_collisions(
     m: usize,
     centre: f64,
     cofactor_roots: &[[f64; 2]],
+    lifted_axes: &[usize],
 ) -> Result<Vec<BranchPoint>> {
+    let axes = axis_directions(PARAMS.len());
+    let dirs: Vec<Vec<Rational>> = lifted_axes
+        .iter()
+        .filter(|&&i| i < PARAMS.len())
+        .map(|&i| axes[i].clone())
+        .collect();
+    if dirs.is_empty() {
+        return Ok(Vec::new());
+    }
     let ft = fq.filter_terms(|e| !(u_degree(e) == 0 && (e[0] as usize) < m));
     let zero = Float::with_val(64, 0);
-    let axes = axis_directions(PARAMS.len());
     let point = vec![Rational::new(); PARAMS.len()];
     let radius = 0.5
         * cofactor_roots
             .iter()
             .map(|r| cdist(*r, [centre, 0.0]))
             .fold(f64::INFINITY, f64::min);
-    let found = collisions_tracked_from(
-        &ft,
-        "X",
-        &PARAMS,
-        &point,
-        (&zero, &zero),
-        &axes[..1],
-        5,
-        1e-6,
-    )?;
+    let found =
+        collisions_tracked_from(&ft, "X", &PARAMS, &point, (&zero, &zero), &dirs, 12, 1e-6)?;
     Ok(found
         .iter()
         .filter(|c| c.distance > 0.0)
@@ -1150,7 +1177,11 @@ fn lifted_collisions(
             };
             BranchPoint {
                 factor: "F − R".into(),
-                param: PARAMS[0].into(),
+                param: c
+                    .direction
+                    .iter()
+                    .position(|r| *r.numer() != 0)
+                    .map_or_else(|| "?".to_string(), |i| PARAMS[i].to_string()),
                 s: [c.s.re.to_f64(), c.s.im.to_f64()],
                 distance: c.distance,
                 kind: match c.kind {
