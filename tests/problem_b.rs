@@ -314,3 +314,32 @@ fn tracking_from_near_a_multiple_root() {
     );
     let _ = DensePoly::<RationalField>::zero(RationalField);
 }
+
+/// The 2-cluster split of the aircraft: the fitted growth rate along alpha_m0 of the lifted
+/// cluster factor agrees with the one predicted from the nearest cluster–cofactor branch
+/// point of `F − R`, located independently from the exact discriminant.
+#[test]
+fn aircraft_two_cluster_growth_matches_its_branch_point() {
+    let mut opts = ProblemBOptions::quick();
+    opts.order = 10;
+    opts.multiplicities = vec![2];
+    opts.lifted_axes = vec![0];
+    opts.mpfr_bits = Vec::new();
+    opts.f64_run = false;
+    opts.synthetic_exponents = vec![1];
+    let b = problem_b(&opts).unwrap();
+    let two = &b.aircraft[0];
+    let am = &two.cluster_factor.axes[0];
+    assert_eq!(am.param, "alpha_m0");
+    let measured = am.fit.as_ref().unwrap().rate;
+    let bp = two.nearest_lifted_branch_point.as_ref().unwrap();
+    assert_eq!(bp.kind, "branch point");
+    let predicted = sqrt_branch_correction(5, 10) / bp.distance;
+    assert!(
+        (measured / predicted - 1.0).abs() < 0.03,
+        "measured {measured}, predicted {predicted} from {bp:?}"
+    );
+    // and the total-degree rate is the alpha_m0 one
+    let total = two.cluster_factor.fit.as_ref().unwrap().rate;
+    assert!((total / measured - 1.0).abs() < 1e-9);
+}

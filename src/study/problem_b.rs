@@ -478,7 +478,7 @@ pub struct AxisGrowth {
 /// ```
 /// use hensel_lab::study::problem_b::sqrt_branch_correction;
 /// let c = sqrt_branch_correction(7, 14);
-/// assert!((c - 0.862).abs() < 1e-3);
+/// assert!((c - 0.8632).abs() < 1e-4);
 /// ```
 pub fn sqrt_branch_correction(from: u32, to: u32) -> f64 {
     let v: Vec<Option<f64>> = (from..=to).map(|k| Some((k as f64).log10())).collect();
