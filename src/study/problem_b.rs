@@ -119,7 +119,7 @@ impl Default for ProblemBOptions {
     /// The study: order 14, f64 and MPFR 53/64/113/256 against MPFR-1024, branch points of
     /// Lat and Lon along the three axes, crossings of Lat with Lon and branch points of
     /// `F̃ = F − R` along alpha_m0, η = 1e-1 … 1e-5 to order 12, Hensel series to order 12
-    /// (about 15 s in release on two cores).
+    /// (8–11 s CPU in release).
     fn default() -> Self {
         ProblemBOptions {
             order: 14,
