@@ -142,7 +142,7 @@ impl Default for ProblemBOptions {
 
 impl ProblemBOptions {
     /// The default plus the branch points of `F̃` along e_plus and f_plus
-    /// ([`Self::lifted_axes`] = all three axes): about 70 s instead of 15 s.
+    /// ([`Self::lifted_axes`] = all three axes): about 40 s CPU instead of 8–11 s.
     pub fn full() -> Self {
         ProblemBOptions {
             lifted_axes: vec![0, 1, 2],
