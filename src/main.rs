@@ -520,7 +520,7 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
         Command::Reproduce { out, json, quick } => {
             use hensel_lab::study::{reproduce, studies};
             let started = std::time::Instant::now();
-            let total = 8u64;
+            let total = 9u64;
             let bar = progress_bar(total);
             let report = |done: u64, title: &str| {
                 let msg = format!("{title} ({:.1} s)", started.elapsed().as_secs_f64());
@@ -547,7 +547,7 @@ fn run(command: Command) -> hensel_lab::Result<(String, serde_json::Value, bool)
             reproduce::write_report(&out, &items, Some(&st))?;
             let count = |s: &str| items.iter().filter(|i| i.status == s).count();
             let text = format!(
-                "{} items: {} reproduced, {} misprint, {} differs; precision ladders of {} stages, problem A, root locus; report in {}/report.md and report.json ({:.1} s)",
+                "{} items: {} reproduced, {} misprint, {} differs; precision ladders of {} stages, problems A and B, root locus; report in {}/report.md and report.json ({:.1} s)",
                 items.len(),
                 count("reproduced"),
                 count("misprint"),

@@ -69,6 +69,14 @@ fn reproduce_writes_the_report() {
         }
     }
     assert!(json["problem_a"]["terms"].as_array().unwrap().len() >= 15);
+    let clusters = json["problem_b"]["aircraft"].as_array().unwrap();
+    assert!(!clusters.is_empty());
+    for c in clusters {
+        assert!(
+            c["cluster_factor"]["log10_norms"].is_array() && c["runs"].is_array(),
+            "{c}"
+        );
+    }
     for p in json["plots"].as_array().unwrap() {
         let svg = std::fs::read_to_string(out.join(p.as_str().unwrap())).unwrap();
         assert!(svg.starts_with("<svg"), "{p}");
@@ -77,7 +85,11 @@ fn reproduce_writes_the_report() {
     assert!(csv.starts_with("stage,rung,bits_used,label,value,reference,rel_error,digits_lost"));
     assert!(csv.lines().count() > 50);
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
-    assert!(md.contains("## Precision ladder") && md.contains("## Problem A"));
+    assert!(
+        md.contains("## Precision ladder")
+            && md.contains("## Problem A")
+            && md.contains("## Problem B")
+    );
     // a second run replaces the previous report
     assert!(run(&out).status.success());
     // a directory that is not a report is never overwritten

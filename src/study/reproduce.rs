@@ -594,6 +594,7 @@ fn fill_report(tmp: &Path, items: &[Item], studies: Option<&Studies>) -> Result<
         json["ladders"] = serde_json::Value::Array(summaries);
         json["hensel_by_order"] = serde_json::to_value(&st.hensel_by_order).unwrap_or_default();
         json["problem_a"] = serde_json::to_value(&st.problem_a).unwrap_or_default();
+        json["problem_b"] = serde_json::to_value(&st.problem_b).unwrap_or_default();
         json["root_locus"] = serde_json::to_value(&st.root_locus).unwrap_or_default();
         json["plots"] = serde_json::to_value(super::studies::PLOTS).unwrap_or_default();
     }

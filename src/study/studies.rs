@@ -5,6 +5,7 @@ use super::cancellation::paper_stages;
 use super::ladder::{Ladder, Rung, run_ladder};
 use super::plots::{Series, line_chart, scatter_chart};
 use super::problem_a::{ProblemA, Structure, problem_a};
+use super::problem_b::{ProblemB, ProblemBOptions, problem_b, sqrt_branch_correction};
 use super::root_locus::{RootLocus, grid, root_locus};
 use crate::error::{Error, Result};
 use rug::Rational;
@@ -22,6 +23,8 @@ pub struct StudyOptions {
     pub rungs: Vec<Rung>,
     /// Grid points of the root locus.
     pub locus_points: u32,
+    /// Options of problem B.
+    pub problem_b: ProblemBOptions,
 }
 
 impl Default for StudyOptions {
@@ -31,6 +34,7 @@ impl Default for StudyOptions {
             by_order: 8,
             rungs: Rung::standard(),
             locus_points: 60,
+            problem_b: ProblemBOptions::default(),
         }
     }
 }
@@ -43,6 +47,7 @@ impl StudyOptions {
             by_order: 3,
             rungs: vec![Rung::F64, Rung::Mpfr(113), Rung::Ball(53), Rung::Exact],
             locus_points: 6,
+            problem_b: ProblemBOptions::quick(),
         }
     }
 }
@@ -69,6 +74,8 @@ pub struct Studies {
     pub hensel_by_order: Vec<OrderProfile>,
     /// Problem A.
     pub problem_a: ProblemA,
+    /// Problem B.
+    pub problem_b: ProblemB,
     /// The root locus along alpha_m0 (e = f = 0) and along f_plus (am = 0.001, e = 0).
     pub root_locus: Vec<RootLocus>,
 }
@@ -125,7 +132,7 @@ pub fn run_studies(
     opts: &StudyOptions,
     progress: &mut dyn FnMut(usize, usize, &str),
 ) -> Result<Studies> {
-    let total = 4;
+    let total = 5;
     progress(1, total, "precision ladder of the five pipeline stages");
     let mut ladders = Vec::new();
     for (stage, description) in paper_stages(opts.ladder_order)? {
@@ -151,7 +158,13 @@ pub fn run_studies(
     let hensel_by_order = order_profiles(&by_order, opts.by_order);
     progress(3, total, "problem A: tiny terms and parameter scaling");
     let problem_a = problem_a()?;
-    progress(4, total, "root locus");
+    progress(
+        4,
+        total,
+        "problem B: coefficient growth and digit loss per order",
+    );
+    let problem_b = problem_b(&opts.problem_b)?;
+    progress(5, total, "root locus");
     let zero = Rational::new();
     let am_grid = grid(&zero, &Rational::from((1, 100)), opts.locus_points);
     let f_grid = grid(
@@ -178,14 +191,19 @@ pub fn run_studies(
         ladders,
         hensel_by_order,
         problem_a,
+        problem_b,
         root_locus,
     })
 }
 
 /// The SVG files written by [`write_plots`].
-pub const PLOTS: [&str; 4] = [
+pub const PLOTS: [&str; 8] = [
     "hensel_digits_lost.svg",
     "hensel_certified_bound.svg",
+    "problem_b_digits_lost.svg",
+    "problem_b_growth.svg",
+    "problem_b_cancellation.svg",
+    "problem_b_eta.svg",
     "root_locus.svg",
     "root_locus_zoom.svg",
 ];
@@ -254,17 +272,233 @@ pub fn write_plots(dir: &Path, s: &Studies) -> Result<()> {
             })
             .collect()
     };
+    write_problem_b_plots(dir, &s.problem_b)?;
     scatter_chart(
-        &dir.join(PLOTS[2]),
+        &dir.join(PLOTS[6]),
         "Eigenvalues of A (roots of C) as alpha_m0 and f_plus vary",
         &locus_series(None),
     )?;
     scatter_chart(
-        &dir.join(PLOTS[3]),
+        &dir.join(PLOTS[7]),
         "Eigenvalues near 0 (|λ| ≤ 0.05): the clusters of section 4.3",
         &locus_series(Some(0.05)),
     )?;
     Ok(())
+}
+
+fn order_series(name: String, orders: &[u32], values: &[Option<f64>]) -> Series {
+    Series {
+        name,
+        points: orders
+            .iter()
+            .zip(values)
+            .filter_map(|(&k, v)| v.map(|v| (k as f64, v)))
+            .collect(),
+    }
+}
+
+fn write_problem_b_plots(dir: &Path, b: &ProblemB) -> Result<()> {
+    let mut lost = Vec::new();
+    for c in &b.aircraft {
+        for r in &c.runs {
+            lost.push(order_series(
+                format!("{}-cluster, {}", c.multiplicity, r.field),
+                &r.cluster_factor.orders,
+                &r.cluster_factor.normwise,
+            ));
+        }
+    }
+    line_chart(
+        &dir.join(PLOTS[2]),
+        "Problem B: digits lost by the cluster factor against the order k, per precision",
+        "order k",
+        "digits lost (normwise, degree-k part)",
+        &lost,
+        false,
+    )?;
+    let growth: Vec<Series> = b
+        .aircraft
+        .iter()
+        .flat_map(|c| {
+            [
+                order_series(
+                    format!("{}-cluster factor", c.multiplicity),
+                    &c.cluster_factor.orders,
+                    &c.cluster_factor.log10_norms,
+                ),
+                order_series(
+                    format!("{}-cluster cofactor", c.multiplicity),
+                    &c.cofactor.orders,
+                    &c.cofactor.log10_norms,
+                ),
+            ]
+        })
+        .collect();
+    line_chart(
+        &dir.join(PLOTS[3]),
+        "Problem B: coefficient growth of the lifted factors against k",
+        "order k",
+        "log10 max |coefficient of degree k|",
+        &growth,
+        false,
+    )?;
+    let cancel: Vec<Series> = b
+        .aircraft
+        .iter()
+        .map(|c| {
+            let orders: Vec<u32> = (1..=c.cancellation.len() as u32).collect();
+            order_series(
+                format!("{}-cluster", c.multiplicity),
+                &orders,
+                &c.cancellation,
+            )
+        })
+        .collect();
+    line_chart(
+        &dir.join(PLOTS[4]),
+        "Problem B: cancellation log10(‖ΔF_k‖ / ‖F‖) in the reference run against k",
+        "order k",
+        "cancellation (digits)",
+        &cancel,
+        false,
+    )?;
+    let eta: Vec<Series> = b
+        .synthetic
+        .iter()
+        .flat_map(|f| {
+            f.exponents.iter().map(move |e| Series {
+                name: format!("{}: {} (exponent {:.2})", f.name, e.quantity, e.exponent),
+                points: e.points.iter().map(|p| (p[0].log10(), p[1])).collect(),
+            })
+        })
+        .collect();
+    line_chart(
+        &dir.join(PLOTS[5]),
+        "Problem B: growth rate B against the root separation η (synthetic families)",
+        "log10 η",
+        "B",
+        &eta,
+        true,
+    )?;
+    Ok(())
+}
+
+fn opt(x: Option<f64>, digits: usize) -> String {
+    x.map(|v| format!("{v:.digits$e}"))
+        .unwrap_or_else(|| "—".into())
+}
+
+/// Problem B as a Markdown section (docs/problem-b.md explains the method).
+pub fn render_problem_b(b: &ProblemB) -> String {
+    let mut md = String::from("\n## Problem B: close roots and the growth rate B\n\n");
+    md += "The cluster splits of Example 1 (centres from the paper's decompositions), lifted to order ";
+    md += &format!(
+        "{} over f64 and MPFR against an MPFR-{} reference. B is 10^slope of log10 ‖degree-k part‖ against k (least squares over the upper half of k); a square-root branch point at distance d predicts {:.3}/d for such a fit. See docs/problem-b.md.\n\n",
+        b.options.order,
+        b.options.reference_bits,
+        sqrt_branch_correction(b.options.order.div_ceil(2), b.options.order)
+    );
+    md += "| cluster | separation | B measured (residual) | nearest branch point of C: d, predicted | of the split F − R: d, predicted | digits lost per order (f64) | digits lost at k = K (f64) |\n|---|---|---|---|---|---|---|\n";
+    for c in &b.aircraft {
+        let fit = c.cluster_factor.fit.as_ref();
+        let corr = fit
+            .map(|f| sqrt_branch_correction(f.from_order, f.to_order))
+            .unwrap_or(1.0);
+        let pred = |bp: &Option<super::problem_b::BranchPoint>| {
+            bp.as_ref()
+                .map(|p| format!("{:.3e}, {:.3e}", p.distance, corr / p.distance))
+                .unwrap_or_else(|| "—".into())
+        };
+        let f64run = c.runs.iter().find(|r| r.field == "f64").or(c.runs.first());
+        md += &format!(
+            "| {} | {:.2e} | {} | {} | {} | {} | {} |\n",
+            c.multiplicity,
+            c.separation,
+            fit.map(|f| format!("{:.3e} ({:.2})", f.rate, f.residual))
+                .unwrap_or_else(|| "—".into()),
+            pred(&c.nearest_branch_point),
+            pred(&c.nearest_lifted_branch_point),
+            opt(
+                f64run.and_then(|r| r.cluster_factor.fit.as_ref().map(|f| f.slope)),
+                2
+            ),
+            opt(
+                f64run.and_then(|r| r.cluster_factor.normwise.last().copied().flatten()),
+                2
+            ),
+        );
+    }
+    md += "\nSynthetic families (closed forms in docs/problem-b.md); losses in digits per order:\n";
+    for f in &b.synthetic {
+        md += &format!(
+            "\n**{}** — {}\n\n| η | predicted growth B | measured growth B | predicted loss/order | measured loss/order ({}) |\n|---|---|---|---|---|\n",
+            f.name,
+            f.description,
+            f.cases
+                .first()
+                .and_then(|c| c.runs.first())
+                .map(|r| r.field.clone())
+                .unwrap_or_default()
+        );
+        for c in &f.cases {
+            let run = c.runs.first();
+            md += &format!(
+                "| {:.0e} | {:.3e} | {} | {:.2} | {} |\n",
+                c.eta,
+                c.predicted_growth_fit,
+                opt(c.growth.fit.as_ref().map(|g| g.rate), 3),
+                c.predicted_loss.log10(),
+                opt(
+                    run.and_then(|r| r.cluster_factor.fit.as_ref().map(|g| g.slope)),
+                    2
+                )
+            );
+        }
+        for e in &f.exponents {
+            md += &format!(
+                "\n* {}: {} ∝ η^(−p) with p = {:.3} (residual {:.2e})",
+                f.name, e.quantity, e.exponent, e.residual
+            );
+        }
+        md += "\n\n";
+    }
+    let e = &b.extended;
+    md += &format!(
+        "Extended Hensel construction at the singular point (order {}): the Newton polygon of the aircraft input has vertices {:?}; ",
+        e.order, e.aircraft_newton_vertices
+    );
+    for br in &e.aircraft_branches {
+        md += &format!(
+            "branch {} (slope {}/{}, sign {}): coefficient growth {} per order, implied radius {}; ",
+            br.branch,
+            br.slope.0,
+            br.slope.1,
+            br.sign,
+            opt(br.fit.as_ref().map(|f| f.rate), 3),
+            opt(br.implied_radius, 2)
+        );
+    }
+    md += &format!(
+        "the ordinary cluster factor grows by {} per order. For the cluster-cut family at η = {:.0e} the Hensel series at η = 0 has {:?} non-zero terms (no growth); its truncation error against the ordinary split:\n\n| ρ (u = ρη²) | ordinary split error | extended (η = 0) error |\n|---|---|---|\n",
+        opt(e.aircraft_ordinary_fit.as_ref().map(|f| f.rate), 3),
+        e.cut_eta,
+        e.cut_series_nonzero_terms
+    );
+    for a in &e.cut_accuracy {
+        md += &format!(
+            "| {} | {:.2e} | {:.2e} |\n",
+            a.rho, a.ordinary_error, a.extended_error
+        );
+    }
+    md += &format!(
+        "\nProblem B ran in {:.1} s (aircraft {:.1} s, branch points {:.1} s, synthetic {:.1} s, extended {:.1} s).\n",
+        b.seconds.total,
+        b.seconds.aircraft,
+        b.seconds.branch_points,
+        b.seconds.synthetic,
+        b.seconds.extended
+    );
+    md
 }
 
 fn structure_name(s: Structure) -> &'static str {
@@ -307,6 +541,7 @@ pub fn render_markdown(s: &Studies) -> String {
         }
     }
     md += &render_problem_a(&s.problem_a);
+    md += &render_problem_b(&s.problem_b);
     md += "\n## Plots\n\n";
     for p in PLOTS {
         md += &format!("* [`{p}`]({p})\n");
