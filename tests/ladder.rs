@@ -107,16 +107,21 @@ proptest! {
 
 #[test]
 fn tracked_cancellation_of_a_known_difference() {
-    // (1 + 2^-40) − 1 in f64: exact inputs, exact difference — no error to amplify (s = |r|
-    // from the one operation, which is exact here) but 12.3 digits of cancellation
-    // log10((|a| + |b|) / |a − b|)
+    // (1 + 2^-40) − 1 in f64: exact inputs, exact difference — no error to amplify, but
+    // log10(max(|a|, |b|) / |a − b|) ≈ 12.0 digits of cancellation and an amplification
+    // log10((|a| + |b|) / |a − b|) ≈ 12.3
     let t = TrackedField::new(F64Field);
     let a = t.from_rational(&(Rational::from(1) + Rational::from((1, 1u64 << 40))));
     let b = t.one();
     let d = t.sub(&a, &b);
     assert_eq!(d.value, 2f64.powi(-40));
-    let expected = ((2.0 + 2f64.powi(-40)) / 2f64.powi(-40)).log10();
+    let expected = ((1.0 + 2f64.powi(-40)) / 2f64.powi(-40)).log10();
     assert!((t.cancellation_digits(&d) - expected).abs() < 1e-9);
+    let expected = ((2.0 + 2f64.powi(-40)) / 2f64.powi(-40)).log10();
+    assert!((t.amplification_digits(&d) - expected).abs() < 1e-9);
+    // a product keeps the worst cancellation of its factors
+    let p = t.mul(&d, &t.from_rational(&Rational::from(3)));
+    assert_eq!(t.cancellation_digits(&p), t.cancellation_digits(&d));
     assert!(a.scale.is_zero() && b.scale.is_zero());
     // a rounded input has error scale |x|, so the estimate of 1/3 is u/3
     let third = t.from_rational(&Rational::from((1, 3)));

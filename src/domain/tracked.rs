@@ -23,13 +23,18 @@
 //! **running error estimate** ([`TrackedField::error_estimate`]); it is zero for a value
 //! computed exactly from exact inputs.
 //!
-//! Beside it each value carries its **absolute-value computation** `a` (inputs `|x|`,
-//! `a(x ± y) = a_x + a_y`, `a(x·y) = a_x·a_y`, `a(1/x) = a_x/|x|²`, `a(√x) = √a_x`), and
-//! [`TrackedField::cancellation_digits`] `= log10(a / |r|)` is the **cancellation** in
-//! decimal digits, whether or not rounding happened. For a single sum it lies between
-//! `log10(max |summand| / |sum|)` and `log10(Σ |summand| / |sum|)`: it is the accumulated
-//! form of the cancellation measure of Sasaki & Yamaguchi (ISSAC 1998) that MATH.md §4 asks
-//! for.
+//! Beside it each value carries two measures that do not depend on whether rounding
+//! happened:
+//!
+//! * the **cancellation** ([`TrackedField::cancellation_digits`]): the largest
+//!   `log10(max(|a|, |b|) / |a ± b|)` over every addition and subtraction the value depends
+//!   on — the measure `log10(max |summand| / |result|)` of Sasaki & Yamaguchi (ISSAC 1998)
+//!   that MATH.md §4 asks for, taken over the whole computation;
+//! * the **amplification** ([`TrackedField::amplification_digits`]) `log10(a / |r|)` of the
+//!   *absolute-value computation* `a` (inputs `|x|`, `a(x ± y) = a_x + a_y`,
+//!   `a(x·y) = a_x·a_y`, `a(1/x) = a_x/|x|²`, `a(√x) = √a_x`): the accumulated first-order
+//!   sensitivity, a worst case that can exceed the real loss by many digits when errors are
+//!   correlated (remainder sequences, Hensel corrections).
 //!
 //! Zero tests see the plain value (the error radius is zero, the tracking is only an
 //! observer), so every decision an algorithm takes is the one it takes over the inner field.
@@ -62,6 +67,9 @@ pub struct Tracked<E> {
     /// by its absolute value and every subtraction by an addition; `log10(a / |value|)` is
     /// the cancellation.
     pub abs: Magnitude,
+    /// The largest single cancellation `log10(max(|a|, |b|) / |a ± b|)` (decimal digits) over
+    /// the additions and subtractions this value depends on.
+    pub cancellation: f64,
 }
 
 /// A real field whose elements carry a running error estimate; see the
@@ -89,6 +97,7 @@ impl<F: RealField> TrackedField<F> {
             value,
             scale: Magnitude::ZERO,
             abs,
+            cancellation: 0.0,
         }
     }
 
@@ -106,10 +115,11 @@ impl<F: RealField> TrackedField<F> {
         self.inner.unit_roundoff() * a.scale
     }
 
-    /// The cancellation `log10(a / |value|)` in decimal digits, `a` the absolute-value
-    /// computation (0 for a value that suffered none, `+∞` for a computed zero from
-    /// non-zero summands, 0 for an exact zero input).
-    pub fn cancellation_digits(&self, a: &Tracked<F::Element>) -> f64 {
+    /// The amplification `log10(a / |value|)` in decimal digits, `a` the absolute-value
+    /// computation: the accumulated first-order sensitivity of the value to relative
+    /// perturbations of everything it was computed from (0 for a value that suffered
+    /// none, `+∞` for a computed zero from non-zero summands).
+    pub fn amplification_digits(&self, a: &Tracked<F::Element>) -> f64 {
         let m = self.inner.magnitude(&a.value);
         if a.abs.is_zero() {
             return 0.0;
@@ -118,6 +128,24 @@ impl<F: RealField> TrackedField<F> {
             return f64::INFINITY;
         }
         (a.abs.log10() - m.log10()).max(0.0)
+    }
+
+    /// The cancellation: the largest `log10(max(|a|, |b|) / |a ± b|)` over the sums this
+    /// value depends on, in decimal digits (`+∞` if a sum of non-zero terms came out 0).
+    pub fn cancellation_digits(&self, a: &Tracked<F::Element>) -> f64 {
+        a.cancellation
+    }
+
+    fn sum_cancellation(&self, a: Magnitude, b: Magnitude, r: &F::Element) -> f64 {
+        let big = a.max(b);
+        if big.is_zero() {
+            return 0.0;
+        }
+        let m = self.mag(r);
+        if m.is_zero() {
+            return f64::INFINITY;
+        }
+        (big.log10() - m.log10()).max(0.0)
     }
 
     fn mag(&self, a: &F::Element) -> Magnitude {
@@ -131,13 +159,19 @@ impl<F: RealField> TrackedField<F> {
         value: F::Element,
         propagated: Magnitude,
         abs: Magnitude,
+        cancellation: f64,
     ) -> Tracked<F::Element> {
         let scale = if self.inner.is_exact() {
             Magnitude::ZERO
         } else {
             propagated + self.mag(&value)
         };
-        Tracked { value, scale, abs }
+        Tracked {
+            value,
+            scale,
+            abs,
+            cancellation,
+        }
     }
 
     fn input(&self, value: F::Element, exact: bool) -> Tracked<F::Element> {
@@ -147,6 +181,7 @@ impl<F: RealField> TrackedField<F> {
             value,
             scale,
             abs: m,
+            cancellation: 0.0,
         }
     }
 }
@@ -180,28 +215,26 @@ impl<F: RealField> Ring for TrackedField<F> {
         self.input(v, exact)
     }
     fn add(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
-        self.wrap(
-            self.inner.add(&a.value, &b.value),
-            a.scale + b.scale,
-            a.abs + b.abs,
-        )
+        let v = self.inner.add(&a.value, &b.value);
+        let c = self.sum_cancellation(self.mag(&a.value), self.mag(&b.value), &v);
+        let c = c.max(a.cancellation).max(b.cancellation);
+        self.wrap(v, a.scale + b.scale, a.abs + b.abs, c)
     }
     fn sub(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
-        self.wrap(
-            self.inner.sub(&a.value, &b.value),
-            a.scale + b.scale,
-            a.abs + b.abs,
-        )
+        let v = self.inner.sub(&a.value, &b.value);
+        let c = self.sum_cancellation(self.mag(&a.value), self.mag(&b.value), &v);
+        let c = c.max(a.cancellation).max(b.cancellation);
+        self.wrap(v, a.scale + b.scale, a.abs + b.abs, c)
     }
     fn mul(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
         let prop = a.scale * self.mag(&b.value) + self.mag(&a.value) * b.scale;
-        self.wrap(self.inner.mul(&a.value, &b.value), prop, a.abs * b.abs)
+        let c = a.cancellation.max(b.cancellation);
+        self.wrap(self.inner.mul(&a.value, &b.value), prop, a.abs * b.abs, c)
     }
     fn neg(&self, a: &Self::Element) -> Self::Element {
         Tracked {
             value: self.inner.neg(&a.value),
-            scale: a.scale,
-            abs: a.abs,
+            ..a.clone()
         }
     }
     fn add_assign(&self, a: &mut Self::Element, b: &Self::Element) {
@@ -218,7 +251,13 @@ impl<F: RealField> Ring for TrackedField<F> {
         let abs = acc.abs + a.abs * b.abs;
         let mut v = acc.value.clone();
         self.inner.mul_add_assign(&mut v, &a.value, &b.value);
-        *acc = self.wrap(v, prop, abs);
+        let product = self.mag(&a.value) * self.mag(&b.value);
+        let c = self
+            .sum_cancellation(self.mag(&acc.value), product, &v)
+            .max(acc.cancellation)
+            .max(a.cancellation)
+            .max(b.cancellation);
+        *acc = self.wrap(v, prop, abs, c);
     }
     fn pow(&self, a: &Self::Element, n: u64) -> Self::Element {
         if n == 0 {
@@ -226,7 +265,8 @@ impl<F: RealField> Ring for TrackedField<F> {
         }
         let prop =
             Magnitude::from_f64(n as f64) * self.mag(&a.value).powf((n - 1) as f64) * a.scale;
-        self.wrap(self.inner.pow(&a.value, n), prop, a.abs.powf(n as f64))
+        let v = self.inner.pow(&a.value, n);
+        self.wrap(v, prop, a.abs.powf(n as f64), a.cancellation)
     }
     fn is_zero(&self, a: &Self::Element) -> bool {
         self.inner.is_zero(&a.value)
@@ -259,14 +299,19 @@ impl<F: RealField> Field for TrackedField<F> {
         let v = self.inner.try_inv(&a.value)?;
         let m = self.mag(&a.value);
         let prop = a.scale.div(m * m);
-        Ok(self.wrap(v, prop, a.abs.div(m * m)))
+        Ok(self.wrap(v, prop, a.abs.div(m * m), a.cancellation))
     }
     fn try_div(&self, a: &Self::Element, b: &Self::Element) -> Result<Self::Element> {
         let v = self.inner.try_div(&a.value, &b.value)?;
         // d(a/b) = da/b − a·db/b²  ⇒  s = s_a/|b| + |a/b|·s_b/|b|
         let mb = self.mag(&b.value);
         let prop = a.scale.div(mb) + self.mag(&v) * b.scale.div(mb);
-        Ok(self.wrap(v, prop, a.abs * b.abs.div(mb * mb)))
+        Ok(self.wrap(
+            v,
+            prop,
+            a.abs * b.abs.div(mb * mb),
+            a.cancellation.max(b.cancellation),
+        ))
     }
 }
 
@@ -289,8 +334,7 @@ impl<F: RealField> RealField for TrackedField<F> {
     fn abs(&self, a: &Self::Element) -> Self::Element {
         Tracked {
             value: self.inner.abs(&a.value),
-            scale: a.scale,
-            abs: a.abs,
+            ..a.clone()
         }
     }
     fn lt(&self, a: &Self::Element, b: &Self::Element) -> bool {
@@ -318,6 +362,6 @@ impl<F: RealField + SquareRoots> SquareRoots for TrackedField<F> {
         } else {
             a.scale.div(Magnitude::from_f64(2.0) * m)
         };
-        Some(self.wrap(v, prop, a.abs.sqrt()))
+        Some(self.wrap(v, prop, a.abs.sqrt(), a.cancellation))
     }
 }

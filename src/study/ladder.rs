@@ -12,10 +12,12 @@
 //!   one factor, one term of a branch);
 //! * **digits lost** `log10(relative error / u)` (≥ 0), u the rung's unit roundoff: how much
 //!   worse than one rounding of the exact answer the computed value is;
-//! * **cancellation** `log10(a / |v|)` measured during the computation itself
-//!   ([`TrackedField`]): the plain floating-point rungs run over `TrackedField<F>`, which
-//!   computes the same bits and carries the absolute-value computation `a` and the running
-//!   error scale `s`; the **running error estimate** `u·s` is reported relative to `|v|`;
+//! * **cancellation** measured during the computation itself ([`TrackedField`]): the plain
+//!   floating-point rungs run over `TrackedField<F>`, which computes the same bits and
+//!   carries, per value, the largest `log10(max |summand| / |sum|)` over the sums it depends
+//!   on, the **amplification** `log10(a / |v|)` of its absolute-value computation `a`, and
+//!   the running error scale `s`; the **running error estimate** `u·s` is reported relative
+//!   to `|v|`;
 //! * **certified bound** (ball rungs): the radius of the output ball relative to its
 //!   midpoint, and whether the reference value really lies in the ball.
 //!
@@ -379,8 +381,11 @@ pub struct CoefficientError {
     pub rel_error: f64,
     /// `log10(rel_error / u)`, at least 0 (0 for exact rungs).
     pub digits_lost: f64,
-    /// Cancellation `log10(a/|v|)` measured during the computation (plain float rungs).
+    /// Cancellation measured during the computation: the largest
+    /// `log10(max |summand| / |sum|)` over the sums the value depends on (plain float rungs).
     pub cancellation_digits: Option<f64>,
+    /// Amplification `log10(a/|v|)` of the absolute-value computation (plain float rungs).
+    pub amplification_digits: Option<f64>,
     /// The running error estimate `u·s / |v|` (plain float rungs).
     pub error_estimate: Option<f64>,
     /// The certified bound: ball radius / |midpoint| (ball rungs).
@@ -441,8 +446,9 @@ struct Raw {
     label: String,
     value: Rational,
     radius: Magnitude,
-    /// (running error scale s, absolute-value computation a) of tracked runs
-    scale: Option<(Magnitude, Magnitude)>,
+    /// (running error scale s, absolute-value computation a, cancellation digits) of
+    /// tracked runs
+    scale: Option<(Magnitude, Magnitude, f64)>,
 }
 
 struct RawRun {
@@ -455,7 +461,7 @@ struct RawRun {
 fn collect<F: LadderField>(
     field: &F,
     outs: Vec<(String, F::Element)>,
-    scale: impl Fn(&F::Element) -> Option<(Magnitude, Magnitude)>,
+    scale: impl Fn(&F::Element) -> Option<(Magnitude, Magnitude, f64)>,
 ) -> Result<Vec<Raw>> {
     outs.into_iter()
         .map(|(label, v)| {
@@ -472,7 +478,7 @@ fn collect<F: LadderField>(
 fn run_tracked<F: LadderField>(stage: &Stage, inner: F) -> Result<Vec<Raw>> {
     let t = TrackedField::new(inner);
     let outs = stage_outputs(stage, &t)?;
-    collect(&t, outs, |v| Some((v.scale, v.abs)))
+    collect(&t, outs, |v| Some((v.scale, v.abs, v.cancellation)))
 }
 
 fn run_rung(stage: &Stage, rung: Rung) -> RawRun {
@@ -574,7 +580,7 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
         r.value == 0
             || (!ref_exact
                 && r.scale
-                    .is_some_and(|(s, _)| Magnitude::from_rational(&r.value) <= ref_u * s))
+                    .is_some_and(|(s, _, _)| Magnitude::from_rational(&r.value) <= ref_u * s))
     };
     let mut group_norms: std::collections::HashMap<&str, Magnitude> =
         std::collections::HashMap::new();
@@ -652,8 +658,8 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
                 (rel / u).log10().max(0.0)
             };
             let vmag = Magnitude::from_rational(&raw.value);
-            let (cancel, estimate) = match raw.scale {
-                Some((s, a)) => {
+            let (cancel, amplification, estimate) = match raw.scale {
+                Some((s, a, c)) => {
                     let ratio = |x: Magnitude| {
                         if x.is_zero() {
                             0.0
@@ -663,11 +669,11 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
                             x.div(vmag).to_f64()
                         }
                     };
-                    let c = ratio(a);
-                    let c = if c > 0.0 { c.log10().max(0.0) } else { 0.0 };
-                    (Some(c), Some(ratio(Magnitude::from_f64(u) * s)))
+                    let amp = ratio(a);
+                    let amp = if amp > 0.0 { amp.log10().max(0.0) } else { 0.0 };
+                    (Some(c), Some(amp), Some(ratio(Magnitude::from_f64(u) * s)))
                 }
-                None => (None, None),
+                None => (None, None, None),
             };
             let is_ball = matches!(run.rung, Rung::Ball(_) | Rung::BallF64);
             let (bound, holds) = if is_ball {
@@ -698,6 +704,7 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
                 rel_error: rel,
                 digits_lost,
                 cancellation_digits: cancel,
+                amplification_digits: amplification,
                 error_estimate: estimate,
                 certified_bound: bound,
                 bound_holds: holds,
@@ -734,12 +741,12 @@ impl Ladder {
     pub fn to_csv(&self) -> String {
         let opt = |x: Option<f64>| x.map(|v| format!("{v:.6e}")).unwrap_or_default();
         let mut s = String::from(
-            "stage,rung,bits_used,label,value,reference,rel_error,digits_lost,cancellation_digits,error_estimate,certified_bound,bound_holds\n",
+            "stage,rung,bits_used,label,value,reference,rel_error,digits_lost,cancellation_digits,amplification_digits,error_estimate,certified_bound,bound_holds\n",
         );
         for r in &self.rungs {
             for c in &r.coefficients {
                 s += &format!(
-                    "{},{},{},\"{}\",{},{},{:.6e},{:.3},{},{},{},{}\n",
+                    "{},{},{},\"{}\",{},{},{:.6e},{:.3},{},{},{},{},{}\n",
                     self.stage,
                     r.rung,
                     r.bits_used,
@@ -749,6 +756,7 @@ impl Ladder {
                     c.rel_error,
                     c.digits_lost,
                     opt(c.cancellation_digits),
+                    opt(c.amplification_digits),
                     opt(c.error_estimate),
                     opt(c.certified_bound),
                     c.bound_holds.map(|b| b.to_string()).unwrap_or_default()
