@@ -26,10 +26,12 @@
 //! Beside it each value carries two measures that do not depend on whether rounding
 //! happened:
 //!
-//! * the **cancellation** ([`TrackedField::cancellation_digits`]): the largest
-//!   `log10(max(|a|, |b|) / |a ± b|)` over every addition and subtraction the value depends
-//!   on — the measure `log10(max |summand| / |result|)` of Sasaki & Yamaguchi (ISSAC 1998)
-//!   that MATH.md §4 asks for, taken over the whole computation;
+//! * the **cancellation** ([`TrackedField::cancellation_digits`]): the measure
+//!   `log10(max |summand| / |result|)` of Sasaki & Yamaguchi (ISSAC 1998) that MATH.md §4
+//!   asks for, accumulated over the computation: at each sum `r = a ± b` it is
+//!   `max(c_a + log10(|a|/|r|), c_b + log10(|b|/|r|), 0)` — an operand's earlier
+//!   cancellation counts in proportion to its share of the result — and products and
+//!   quotients keep the larger of their operands' (relative errors add);
 //! * the **amplification** ([`TrackedField::amplification_digits`]) `log10(a / |r|)` of the
 //!   *absolute-value computation* `a` (inputs `|x|`, `a(x ± y) = a_x + a_y`,
 //!   `a(x·y) = a_x·a_y`, `a(1/x) = a_x/|x|²`, `a(√x) = √a_x`): the accumulated first-order
@@ -67,8 +69,8 @@ pub struct Tracked<E> {
     /// by its absolute value and every subtraction by an addition; `log10(a / |value|)` is
     /// the cancellation.
     pub abs: Magnitude,
-    /// The largest single cancellation `log10(max(|a|, |b|) / |a ± b|)` (decimal digits) over
-    /// the additions and subtractions this value depends on.
+    /// The accumulated cancellation in decimal digits (see
+    /// [`TrackedField::cancellation_digits`]).
     pub cancellation: f64,
 }
 
@@ -130,22 +132,41 @@ impl<F: RealField> TrackedField<F> {
         (a.abs.log10() - m.log10()).max(0.0)
     }
 
-    /// The cancellation: the largest `log10(max(|a|, |b|) / |a ± b|)` over the sums this
-    /// value depends on, in decimal digits (`+∞` if a sum of non-zero terms came out 0).
+    /// The cancellation in decimal digits, accumulated over the sums the value depends on:
+    /// at each `r = a ± b`, `max(c_a + log10(|a|/|r|), c_b + log10(|b|/|r|), 0)` (products
+    /// and quotients keep the larger of their operands'); for one sum of exact numbers it is
+    /// `log10(max |summand| / |sum|)`. `+∞` if a sum of non-zero terms came out 0.
     pub fn cancellation_digits(&self, a: &Tracked<F::Element>) -> f64 {
         a.cancellation
     }
 
-    fn sum_cancellation(&self, a: Magnitude, b: Magnitude, r: &F::Element) -> f64 {
-        let big = a.max(b);
-        if big.is_zero() {
+    /// The cancellation of `r = a ± b` for summands of sizes `a`, `b` that carry the
+    /// cancellations `ca`, `cb`: `max(0, ca + log10(|a|/|r|), cb + log10(|b|/|r|))`. An
+    /// operand's own loss counts in proportion to its share of the result; for exact
+    /// summands this is `log10(max(|a|, |b|) / |r|)`.
+    fn sum_cancellation(
+        &self,
+        a: Magnitude,
+        ca: f64,
+        b: Magnitude,
+        cb: f64,
+        r: &F::Element,
+    ) -> f64 {
+        if a.is_zero() && b.is_zero() {
             return 0.0;
         }
         let m = self.mag(r);
         if m.is_zero() {
             return f64::INFINITY;
         }
-        (big.log10() - m.log10()).max(0.0)
+        let share = |x: Magnitude, c: f64| {
+            if x.is_zero() {
+                0.0
+            } else {
+                c + x.log10() - m.log10()
+            }
+        };
+        share(a, ca).max(share(b, cb)).max(0.0)
     }
 
     fn mag(&self, a: &F::Element) -> Magnitude {
@@ -216,14 +237,24 @@ impl<F: RealField> Ring for TrackedField<F> {
     }
     fn add(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
         let v = self.inner.add(&a.value, &b.value);
-        let c = self.sum_cancellation(self.mag(&a.value), self.mag(&b.value), &v);
-        let c = c.max(a.cancellation).max(b.cancellation);
+        let c = self.sum_cancellation(
+            self.mag(&a.value),
+            a.cancellation,
+            self.mag(&b.value),
+            b.cancellation,
+            &v,
+        );
         self.wrap(v, a.scale + b.scale, a.abs + b.abs, c)
     }
     fn sub(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
         let v = self.inner.sub(&a.value, &b.value);
-        let c = self.sum_cancellation(self.mag(&a.value), self.mag(&b.value), &v);
-        let c = c.max(a.cancellation).max(b.cancellation);
+        let c = self.sum_cancellation(
+            self.mag(&a.value),
+            a.cancellation,
+            self.mag(&b.value),
+            b.cancellation,
+            &v,
+        );
         self.wrap(v, a.scale + b.scale, a.abs + b.abs, c)
     }
     fn mul(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
@@ -252,11 +283,13 @@ impl<F: RealField> Ring for TrackedField<F> {
         let mut v = acc.value.clone();
         self.inner.mul_add_assign(&mut v, &a.value, &b.value);
         let product = self.mag(&a.value) * self.mag(&b.value);
-        let c = self
-            .sum_cancellation(self.mag(&acc.value), product, &v)
-            .max(acc.cancellation)
-            .max(a.cancellation)
-            .max(b.cancellation);
+        let c = self.sum_cancellation(
+            self.mag(&acc.value),
+            acc.cancellation,
+            product,
+            a.cancellation.max(b.cancellation),
+            &v,
+        );
         *acc = self.wrap(v, prop, abs, c);
     }
     fn pow(&self, a: &Self::Element, n: u64) -> Self::Element {
