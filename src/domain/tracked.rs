@@ -169,6 +169,23 @@ impl<F: RealField> TrackedField<F> {
         share(a, ca).max(share(b, cb)).max(0.0)
     }
 
+    /// The tracked result `v = a ± b`.
+    fn sum(
+        &self,
+        a: &Tracked<F::Element>,
+        b: &Tracked<F::Element>,
+        v: F::Element,
+    ) -> Tracked<F::Element> {
+        let c = self.sum_cancellation(
+            self.mag(&a.value),
+            a.cancellation,
+            self.mag(&b.value),
+            b.cancellation,
+            &v,
+        );
+        self.wrap(v, a.scale + b.scale, a.abs + b.abs, c)
+    }
+
     fn mag(&self, a: &F::Element) -> Magnitude {
         self.inner.magnitude(a)
     }
@@ -236,26 +253,10 @@ impl<F: RealField> Ring for TrackedField<F> {
         self.input(v, exact)
     }
     fn add(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
-        let v = self.inner.add(&a.value, &b.value);
-        let c = self.sum_cancellation(
-            self.mag(&a.value),
-            a.cancellation,
-            self.mag(&b.value),
-            b.cancellation,
-            &v,
-        );
-        self.wrap(v, a.scale + b.scale, a.abs + b.abs, c)
+        self.sum(a, b, self.inner.add(&a.value, &b.value))
     }
     fn sub(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
-        let v = self.inner.sub(&a.value, &b.value);
-        let c = self.sum_cancellation(
-            self.mag(&a.value),
-            a.cancellation,
-            self.mag(&b.value),
-            b.cancellation,
-            &v,
-        );
-        self.wrap(v, a.scale + b.scale, a.abs + b.abs, c)
+        self.sum(a, b, self.inner.sub(&a.value, &b.value))
     }
     fn mul(&self, a: &Self::Element, b: &Self::Element) -> Self::Element {
         let prop = a.scale * self.mag(&b.value) + self.mag(&a.value) * b.scale;
