@@ -393,3 +393,46 @@ fn problem_a_on_example_1() {
     let r = a.scaling_all.factors[0] / a.scaling_kept.factors[0];
     assert!(!(0.2..5.0).contains(&r), "{r}");
 }
+
+proptest! {
+    #![proptest_config(common::config(1.0))]
+
+    /// The noise rule removes only terms whose exact value is within their own bound
+    /// (|exact| ≤ 2·radius), and keeps every term whose exact value exceeds it: computed
+    /// a·(b + d) − a·b in f64 balls, with d tiny, against the exact a·d.
+    #[test]
+    fn noise_rule_removes_only_terms_below_their_bound(
+        a in common::multi_q(&["x", "y"], 4, 3),
+        b in common::multi_q(&["x", "y"], 4, 3),
+        d in common::multi_q(&["x", "y"], 3, 3),
+        k in 30u32..70,
+    ) {
+        use hensel_lab::poly::MultiPoly;
+        use hensel_lab::study::problem_a::noise_terms;
+        let tiny = Rational::from((1, rug::Integer::from(1) << k));
+        let d = d.scale(&tiny);
+        let exact: MultiPoly<RationalField> = a.mul(&b.add(&d)).sub(&a.mul(&b));
+        let f = BallF64Field;
+        let (ab, bb, db) = (a.change_field(&f).unwrap(), b.change_field(&f).unwrap(), d.change_field(&f).unwrap());
+        let balls = ab.mul(&bb.add(&db)).sub(&ab.mul(&bb));
+        let noise = noise_terms(&balls);
+        for (e, c) in balls.terms() {
+            let x = exact.coeff_of(e);
+            let r = c.rad().to_rational().unwrap();
+            if noise.iter().any(|n| n.as_slice() == e) {
+                prop_assert!(x.clone().abs() <= Rational::from(2 * r), "removed {:?} with exact {}", e, x);
+            } else {
+                prop_assert!(x != 0, "kept {:?}, exactly zero", e);
+            }
+        }
+        // every exactly non-zero term above its bound is present and kept
+        for (e, x) in exact.terms() {
+            let kept = balls.terms().any(|(f, _)| f == e) && !noise.iter().any(|n| n.as_slice() == e);
+            let bound = balls.terms().find(|(f, _)| *f == e).map(|(_, c)| c.rad().to_rational().unwrap());
+            prop_assert!(bound.is_some(), "exactly non-zero term {:?} missing from the balls", e);
+            if x.clone().abs() > Rational::from(2 * bound.unwrap()) {
+                prop_assert!(kept, "term {:?} = {} above its bound was removed", e, x);
+            }
+        }
+    }
+}

@@ -436,6 +436,32 @@ pub fn problem_a() -> Result<ProblemA> {
     })
 }
 
+/// The terms of `p` that are rounding noise: their value cannot be told from 0 within its
+/// own error radius (a ball that contains 0, [`crate::domain::Decision::NonZero`] not
+/// reached under the exact zero test). For point-valued fields (radius 0) only exact
+/// zeros qualify, and containers hold none, so the list is empty.
+///
+/// ```
+/// use hensel_lab::domain::{BallF64Field, F64Ball, Magnitude};
+/// use hensel_lab::poly::{MultiPoly, Vars};
+/// use hensel_lab::study::problem_a::noise_terms;
+/// let vars = Vars::new(["x"]).unwrap();
+/// let p = MultiPoly::from_terms(BallF64Field, vars, vec![
+///     (vec![0], F64Ball::new(1e-17, Magnitude::from_f64(1e-16))), // noise
+///     (vec![1], F64Ball::new(1.0, Magnitude::from_f64(1e-16))),   // signal
+/// ]);
+/// assert_eq!(noise_terms(&p), vec![vec![0]]);
+/// ```
+pub fn noise_terms<R: crate::domain::Ring>(p: &MultiPoly<R>) -> Vec<Vec<u32>> {
+    p.terms()
+        .filter(|(_, c)| {
+            crate::domain::ZeroTest::EXACT.decide(p.ring(), c, Magnitude::ZERO)
+                != crate::domain::Decision::NonZero
+        })
+        .map(|(e, _)| e.to_vec())
+        .collect()
+}
+
 /// The terms of C̄ in f64-midpoint balls: (radius, contains 0) by exponents.
 fn ball_terms() -> Result<HashMap<Vec<u32>, (f64, bool)>> {
     let field = BallF64Field;
