@@ -1,0 +1,361 @@
+//! Times hensel-lab on the shared benchmark instances (`data/bench/`) and prints one JSON
+//! object per (instance, method) on stdout: the per-call times of every sample and the data
+//! needed to check the answer against `data/bench/expected.json` (checksums modulo
+//! 2^31 − 1, root centres, multiplicities). Used by `benches/peers/run.py`, which runs the
+//! peers on the same files in the same run and writes `docs/benchmarks.md`.
+//!
+//! ```sh
+//! cargo run --release --example bench_instances -- [--data data/bench] [--samples 7]
+//!     [--min-sample-ms 50] [--out-dir target/bench-instances] [--only NAME,NAME]
+//! ```
+//!
+//! What is timed: only the operation on already-parsed objects (as for the peers, except the
+//! MPSolve command line). Each sample repeats the call `inner` times, `inner` chosen so that a
+//! sample lasts at least `--min-sample-ms`; the reported times are per call.
+
+use hensel_lab::algorithms::gcd::{squarefree_yun, squarefree_yun_modular};
+use hensel_lab::algorithms::roots::roots_exact;
+use hensel_lab::algorithms::sqf::{SqfOptions, approx_squarefree};
+use hensel_lab::domain::{F64Field, RationalField};
+use hensel_lab::matrix::charpoly::charpoly_berkowitz;
+use hensel_lab::matrix::parse_matrix;
+use hensel_lab::poly::{DensePoly, MultiPoly, Series, parse_exact};
+use rug::{Integer, Rational};
+use serde_json::{Value, json};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+const P: u64 = 2_147_483_647;
+
+struct Opts {
+    data: PathBuf,
+    samples: usize,
+    min_sample: f64,
+    out_dir: PathBuf,
+    only: Option<Vec<String>>,
+}
+
+fn parse_args() -> Opts {
+    let mut o = Opts {
+        data: PathBuf::from("data/bench"),
+        samples: 7,
+        min_sample: 0.05,
+        out_dir: PathBuf::from("target/bench-instances"),
+        only: None,
+    };
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        let mut val = || {
+            args.next().unwrap_or_else(|| {
+                eprintln!("{a} needs a value");
+                std::process::exit(2)
+            })
+        };
+        match a.as_str() {
+            "--data" => o.data = val().into(),
+            "--samples" => o.samples = val().parse().expect("--samples N"),
+            "--min-sample-ms" => {
+                o.min_sample = val().parse::<f64>().expect("--min-sample-ms MS") / 1000.0
+            }
+            "--out-dir" => o.out_dir = val().into(),
+            "--only" => o.only = Some(val().split(',').map(str::to_string).collect()),
+            _ => {
+                eprintln!("unknown argument {a}");
+                std::process::exit(2)
+            }
+        }
+    }
+    o
+}
+
+/// Per-call times of `samples` samples (each at least `min_sample` seconds) and the last
+/// result.
+fn time<T>(o: &Opts, mut f: impl FnMut() -> T) -> (Vec<f64>, usize, T) {
+    let t = Instant::now();
+    let mut out = f();
+    let first = t.elapsed().as_secs_f64();
+    let inner = if first >= o.min_sample {
+        1
+    } else {
+        ((o.min_sample / first.max(1e-7)).ceil() as usize).clamp(1, 1_000_000)
+    };
+    let mut times = Vec::with_capacity(o.samples);
+    for _ in 0..o.samples {
+        let t = Instant::now();
+        for _ in 0..inner {
+            out = std::hint::black_box(f());
+        }
+        times.push(t.elapsed().as_secs_f64() / inner as f64);
+    }
+    (times, inner, out)
+}
+
+fn q_mod(q: &Rational) -> u64 {
+    let p = Integer::from(P);
+    let n = Integer::from(q.numer().modulo_ref(&p));
+    let d = Integer::from(q.denom().modulo_ref(&p));
+    let di = d.invert(&p).expect("denominator invertible mod p");
+    Integer::from(n * di).modulo(&p).to_u64().expect("fits")
+}
+
+fn point(name: &str) -> u64 {
+    match name {
+        "x" => 1234567,
+        "y" => 7654321,
+        "z" => 1928374,
+        "a" => 1111111,
+        "b" => 2222223,
+        "c" => 3333337,
+        _ => panic!("no evaluation point for variable {name}"),
+    }
+}
+
+fn pow_mod(mut b: u64, mut e: u64) -> u64 {
+    let mut r = 1u64;
+    b %= P;
+    while e > 0 {
+        if e & 1 == 1 {
+            r = r * b % P;
+        }
+        b = b * b % P;
+        e >>= 1;
+    }
+    r
+}
+
+/// The multivariate polynomial at the checksum point, modulo p (`extra` multiplies in).
+fn eval_multi(p: &MultiPoly<RationalField>) -> u64 {
+    let vals: Vec<u64> = p.vars().names().iter().map(|v| point(v)).collect();
+    let mut acc = 0u64;
+    for (e, c) in p.terms() {
+        let mut t = q_mod(c);
+        for (k, &ek) in e.iter().enumerate() {
+            t = t * pow_mod(vals[k], ek as u64) % P;
+        }
+        acc = (acc + t) % P;
+    }
+    acc
+}
+
+fn eval_dense(p: &DensePoly<RationalField>, x: u64) -> u64 {
+    let mut acc = 0u64;
+    for c in p.coeffs().iter().rev() {
+        acc = (acc * x + q_mod(c)) % P;
+    }
+    acc
+}
+
+fn read(o: &Opts, file: &str) -> String {
+    let path = o.data.join(file);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| {
+        eprintln!("{}: {e}", path.display());
+        std::process::exit(2)
+    })
+}
+
+fn dense_x(p: &MultiPoly<RationalField>) -> DensePoly<RationalField> {
+    let i = p.vars().index_of("x").expect("a polynomial in x");
+    let n = p.degree_in(i).map_or(0, |d| d as usize + 1);
+    let mut c = vec![Rational::new(); n];
+    for (e, v) in p.terms() {
+        c[e[i] as usize] = v.clone();
+    }
+    DensePoly::new(RationalField, c)
+}
+
+fn emit(instance: &str, method: &str, times: &[f64], inner: usize, result: Value) {
+    let line = json!({
+        "instance": instance,
+        "engine": "hensel-lab",
+        "method": method,
+        "times": times,
+        "inner": inner,
+        "result": result,
+    });
+    println!("{line}");
+}
+
+fn want(o: &Opts, name: &str) -> bool {
+    o.only
+        .as_ref()
+        .is_none_or(|l| l.iter().any(|s| name.starts_with(s.as_str())))
+}
+
+fn t1(o: &Opts) {
+    for name in [
+        "mul_z_n100",
+        "mul_z_n1000",
+        "mul_z_n10000",
+        "mul_q_n100",
+        "mul_q_n1000",
+    ] {
+        if !want(o, name) {
+            continue;
+        }
+        let a = dense_x(&parse_exact(&read(o, &format!("t1/{name}_A.txt"))).unwrap());
+        let b = dense_x(&parse_exact(&read(o, &format!("t1/{name}_B.txt"))).unwrap());
+        let (times, inner, prod) = time(o, || a.mul(&b));
+        let text: Vec<String> = prod.coeffs().iter().map(|c| c.to_string()).collect();
+        std::fs::create_dir_all(&o.out_dir).unwrap();
+        let path = o.out_dir.join(format!("{name}.coeffs"));
+        std::fs::write(&path, text.join(",")).unwrap();
+        emit(
+            name,
+            "DensePoly::mul",
+            &times,
+            inner,
+            json!({"degree": prod.degree(), "eval_mod": eval_dense(&prod, point("x")),
+                   "coeffs_file": path.canonicalize().unwrap()}),
+        );
+    }
+}
+
+fn sqf_json(f: &[(DensePoly<RationalField>, usize)]) -> Value {
+    Value::Array(
+        f.iter()
+            .map(|(g, m)| {
+                json!({"mult": m, "degree": g.degree(),
+                       "eval_monic_mod": eval_dense(&g.monic().unwrap(), point("x"))})
+            })
+            .collect(),
+    )
+}
+
+fn t2(o: &Opts) {
+    for name in ["sqf_zeng50", "sqf_rand200", "sqf_rand1000"] {
+        if !want(o, name) {
+            continue;
+        }
+        let p = dense_x(&parse_exact(&read(o, &format!("t2/{name}.txt"))).unwrap());
+        let (times, inner, f) = time(o, || squarefree_yun_modular(&p).unwrap());
+        emit(
+            name,
+            "squarefree_yun_modular",
+            &times,
+            inner,
+            json!({"sqf": sqf_json(&f)}),
+        );
+        let (times, inner, f) = time(o, || squarefree_yun(&p).unwrap());
+        emit(
+            name,
+            "squarefree_yun (PRS gcd)",
+            &times,
+            inner,
+            json!({"sqf": sqf_json(&f)}),
+        );
+    }
+}
+
+fn t3(o: &Opts) {
+    for name in [
+        "roots_zeng50_exact",
+        "roots_wilkinson20",
+        "roots_wilkinson100",
+        "roots_cluster_sqrt2",
+        "roots_nearcluster",
+    ] {
+        if !want(o, name) {
+            continue;
+        }
+        let p = dense_x(&parse_exact(&read(o, &format!("t3/{name}.txt"))).unwrap());
+        let (times, inner, set) = time(o, || roots_exact(&p, 30).unwrap());
+        let roots: Vec<Value> = set
+            .roots
+            .iter()
+            .map(|r| {
+                json!({"re": r.re.to_string_radix(10, Some(60)),
+                       "im": r.im.to_string_radix(10, Some(60)),
+                       "mult": r.multiplicity, "claimed_digits": r.certified_digits.min(1e9),
+                       "cluster": r.kind == hensel_lab::algorithms::roots::RootKind::Cluster})
+            })
+            .collect();
+        emit(
+            name,
+            "roots_exact(30 digits)",
+            &times,
+            inner,
+            json!({"roots": roots}),
+        );
+    }
+    let name = "roots_zeng50_f64";
+    if want(o, name) {
+        let p = dense_x(&parse_exact(&read(o, &format!("t3/{name}.txt"))).unwrap());
+        let pf = p.change_field(&F64Field).unwrap();
+        let opts = SqfOptions::new(1e-10).with_scale(false);
+        let (times, inner, s) = time(o, || approx_squarefree(&pf, &opts).unwrap());
+        // the most multiple structure the ladder finds, its refined multiple roots and the
+        // simple roots of its cofactor (none for Zeng's polynomial)
+        let best = s.structures.first();
+        let roots: Vec<Value> = best
+            .map(|st| {
+                st.refined_centres
+                    .iter()
+                    .zip(&st.multiplicities)
+                    .map(|(c, m)| json!({"re": format!("{:e}", c.re), "im": format!("{:e}", c.im), "mult": m}))
+                    .collect()
+            })
+            .unwrap_or_default();
+        emit(
+            name,
+            "approx_squarefree(f64, tol 1e-10)",
+            &times,
+            inner,
+            json!({"roots": roots,
+                   "structure": best.map(|st| st.structure.clone()).unwrap_or_default(),
+                   "backward_error": best.map(|st| st.backward_error.to_f64())}),
+        );
+    }
+}
+
+fn t4(o: &Opts) {
+    for name in ["charpoly_sparse9", "charpoly_dense9", "charpoly_dense16"] {
+        if !want(o, name) {
+            continue;
+        }
+        let m = parse_matrix(&read(o, &format!("t4/{name}.mat")), Some("x")).unwrap();
+        let check = |p: &DensePoly<hensel_lab::poly::MultiPolyRing<RationalField>>| {
+            let x = point("x");
+            let mut acc = 0u64;
+            for c in p.coeffs().iter().rev() {
+                acc = (acc * x + eval_multi(c)) % P;
+            }
+            let terms: usize = p.coeffs().iter().map(|c| c.len()).sum();
+            json!({"eval_mod": acc, "terms": terms})
+        };
+        let (times, inner, cp) = time(o, || charpoly_berkowitz(&m).unwrap());
+        emit(name, "charpoly_berkowitz", &times, inner, check(&cp));
+    }
+}
+
+fn t5(o: &Opts) {
+    for (name, d) in [("series_d10", 10), ("series_d20", 20), ("series_d40", 40)] {
+        if !want(o, name) {
+            continue;
+        }
+        let a = parse_exact(&read(o, &format!("t5/{name}_A.txt"))).unwrap();
+        let b = parse_exact(&read(o, &format!("t5/{name}_B.txt"))).unwrap();
+        let (sa, sb) = (Series::new(a, d), Series::new(b, d));
+        let (times, inner, prod) = time(o, || sa.mul(&sb));
+        let p = prod.to_poly();
+        emit(
+            name,
+            "Series::mul (mul_truncated)",
+            &times,
+            inner,
+            json!({"eval_mod": eval_multi(&p), "nterms": p.len()}),
+        );
+    }
+}
+
+fn main() {
+    let o = parse_args();
+    if !Path::new(&o.data).join("expected.json").exists() {
+        eprintln!("{}: no expected.json (use --data)", o.data.display());
+        std::process::exit(2);
+    }
+    t1(&o);
+    t2(&o);
+    t3(&o);
+    t4(&o);
+    t5(&o);
+}
