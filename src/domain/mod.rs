@@ -128,6 +128,29 @@ pub trait Ring: Clone + fmt::Debug + PartialEq + Send + Sync + 'static {
         result
     }
 
+    /// A faster dense univariate product `a·b` (coefficients low degree first) when the ring
+    /// has one, e.g. Kronecker substitution over Q; `None` (the default) lets
+    /// [`crate::poly::DensePoly::mul`] use the schoolbook product.
+    fn mul_dense_fast(
+        &self,
+        _a: &[Self::Element],
+        _b: &[Self::Element],
+    ) -> Option<Vec<Self::Element>> {
+        None
+    }
+
+    /// The element as a machine integer, when it is an integer that fits in an `i64` (only
+    /// exact rings answer; the default is `None`). Multivariate products use it to accumulate
+    /// small integer coefficients in `i128` instead of the ring's own arithmetic.
+    fn to_small_integer(&self, _a: &Self::Element) -> Option<i64> {
+        None
+    }
+
+    /// The image of a 128-bit integer (correctly rounded for inexact rings).
+    fn from_i128(&self, n: i128) -> Self::Element {
+        self.from_rational(&Rational::from(n))
+    }
+
     /// Structural zero: the element is exactly zero (all bits). Used to keep containers
     /// canonical, never as a tolerance test — use a [`ZeroTest`] for that.
     fn is_zero(&self, a: &Self::Element) -> bool;

@@ -95,6 +95,20 @@ impl Ring for RationalField {
             }
         }
     }
+    fn mul_dense_fast(&self, a: &[Rational], b: &[Rational]) -> Option<Vec<Rational>> {
+        (a.len().min(b.len()) >= crate::poly::kronecker::KRONECKER_MIN_LEN)
+            .then(|| crate::poly::kronecker::mul_q(a, b))
+    }
+    fn to_small_integer(&self, a: &Rational) -> Option<i64> {
+        if *a.denom() == 1 {
+            a.numer().to_i64()
+        } else {
+            None
+        }
+    }
+    fn from_i128(&self, n: i128) -> Rational {
+        Rational::from(n)
+    }
     fn is_zero(&self, a: &Rational) -> bool {
         *a.numer() == 0
     }

@@ -190,8 +190,21 @@ impl<R: Ring> DensePoly<R> {
         )
     }
 
-    /// `self · other` (schoolbook product with fused accumulation).
+    /// `self · other`: the ring's fast product when it has one ([`Ring::mul_dense_fast`]:
+    /// Kronecker substitution over Q), else [`DensePoly::mul_schoolbook`].
     pub fn mul(&self, other: &Self) -> Self {
+        if self.is_zero() || other.is_zero() {
+            return DensePoly::zero(self.ring.clone());
+        }
+        match self.ring.mul_dense_fast(&self.coeffs, &other.coeffs) {
+            Some(c) => DensePoly::new(self.ring.clone(), c),
+            None => self.mul_schoolbook(other),
+        }
+    }
+
+    /// `self · other` by the schoolbook product with fused accumulation (O(n·m) ring
+    /// operations): the reference every fast product is tested against.
+    pub fn mul_schoolbook(&self, other: &Self) -> Self {
         if self.is_zero() || other.is_zero() {
             return DensePoly::zero(self.ring.clone());
         }

@@ -1,0 +1,258 @@
+//! Kronecker substitution: dense products over Z and Q with one GMP multiplication.
+//!
+//! An integer polynomial `Σ a_i x^i` is evaluated at `x = 2^s` (the coefficients written into
+//! consecutive `s`-bit slots of one big integer, negative ones through a second integer that
+//! is subtracted), the two integers are multiplied by GMP (Toom–Cook / FFT), and the
+//! coefficients of the product are read back from the slots with signed borrows. With `s`
+//! larger than the bit size of every product coefficient plus a sign bit, the slots do not
+//! overlap and the result is exact. Over Q the polynomial is first written as
+//! `(integer polynomial) / (common denominator)` (FLINT's `fmpq_poly` representation), so
+//! the product costs one integer product plus one canonicalisation per coefficient.
+//!
+//! The cost is that of one multiplication of two integers of `n·s` bits: the physical limit of
+//! this approach is GMP's multiplication.
+
+use rayon::prelude::*;
+use rug::integer::Order;
+use rug::{Integer, Rational};
+
+/// Below this many coefficients in the shorter operand the schoolbook product is used.
+pub const KRONECKER_MIN_LEN: usize = 4;
+
+/// Work (in output coefficients) above which the unpacking and canonicalisation run on rayon.
+const PARALLEL_MIN_LEN: usize = 256;
+
+fn bits(x: &Integer) -> u64 {
+    u64::from(x.significant_bits())
+}
+
+/// Writes `|x|` into `buf` at bit offset `at` (the slot is known to be empty and wide enough).
+fn or_into(buf: &mut [u64], at: u64, x: &Integer) {
+    let word = (at / 64) as usize;
+    let shift = (at % 64) as u32;
+    for (k, &d) in x.as_limbs().iter().enumerate() {
+        let d = d as u64;
+        buf[word + k] |= d << shift;
+        if shift != 0 {
+            let hi = d >> (64 - shift);
+            if hi != 0 {
+                buf[word + k + 1] |= hi;
+            }
+        }
+    }
+}
+
+/// The value `Σ c_i 2^(s·i)` of signed integer coefficients.
+fn pack<'a>(c: impl ExactSizeIterator<Item = &'a Integer>, s: u64) -> Integer {
+    let words = ((c.len() as u64 * s) / 64 + 2) as usize;
+    let mut pos = vec![0u64; words];
+    let mut neg: Vec<u64> = Vec::new();
+    for (i, x) in c.enumerate() {
+        match x.cmp0() {
+            std::cmp::Ordering::Greater => or_into(&mut pos, s * i as u64, x),
+            std::cmp::Ordering::Less => {
+                if neg.is_empty() {
+                    neg = vec![0u64; words];
+                }
+                or_into(&mut neg, s * i as u64, x)
+            }
+            std::cmp::Ordering::Equal => {}
+        }
+    }
+    let p = Integer::from_digits(&pos, Order::Lsf);
+    if neg.is_empty() {
+        p
+    } else {
+        p - Integer::from_digits(&neg, Order::Lsf)
+    }
+}
+
+/// Bits `[at, at + len)` of the little-endian word array `w` (zero beyond its end), through
+/// the scratch buffer `out`.
+fn extract(w: &[u64], at: u64, len: u64, out: &mut Vec<u64>) -> Integer {
+    let n = len.div_ceil(64) as usize;
+    let word = (at / 64) as usize;
+    let shift = (at % 64) as u32;
+    let get = |k: usize| w.get(k).copied().unwrap_or(0);
+    out.clear();
+    for k in 0..n {
+        let lo = get(word + k) >> shift;
+        let hi = if shift == 0 {
+            0
+        } else {
+            get(word + k + 1) << (64 - shift)
+        };
+        out.push(lo | hi);
+    }
+    let rem = (len % 64) as u32;
+    if rem != 0 {
+        if let Some(last) = out.last_mut() {
+            *last &= (1u64 << rem) - 1;
+        }
+    }
+    Integer::from_digits(out, Order::Lsf)
+}
+
+/// Reads `n` signed coefficients of `s`-bit slots back from `v = Σ c_i 2^(s·i)`, where every
+/// `|c_i| < 2^(s−2)`.
+fn unpack(v: &Integer, s: u64, n: usize) -> Vec<Integer> {
+    let negative = v.cmp0() == std::cmp::Ordering::Less;
+    let w: Vec<u64> = v.as_limbs().iter().map(|&d| d as u64).collect();
+    // slot i holds c_i − borrow_i + 2^s·borrow_(i+1) where borrow_(i+1) = [c_i − borrow_i < 0];
+    // the raw slot r_i, read independently, determines c_i once the borrow in is known:
+    // c_i = r_i + borrow_in − 2^s·[r_i + borrow_in ≥ 2^(s−1)]
+    let raw: Vec<Integer> = if n >= PARALLEL_MIN_LEN {
+        (0..n)
+            .into_par_iter()
+            .map_init(Vec::new, |buf, i| extract(&w, s * i as u64, s, buf))
+            .collect()
+    } else {
+        let mut buf = Vec::new();
+        (0..n)
+            .map(|i| extract(&w, s * i as u64, s, &mut buf))
+            .collect()
+    };
+    let half = Integer::from(Integer::u_pow_u(2, (s - 1) as u32));
+    let full = Integer::from(Integer::u_pow_u(2, s as u32));
+    let mut borrow = false;
+    let mut out = Vec::with_capacity(n);
+    for mut r in raw {
+        if borrow {
+            r += 1;
+        }
+        borrow = r >= half;
+        if borrow {
+            r -= &full;
+        }
+        if negative {
+            r = -r;
+        }
+        out.push(r);
+    }
+    out
+}
+
+fn max_bits(c: &[Integer]) -> u64 {
+    c.iter().map(bits).max().unwrap_or(0)
+}
+
+/// The product of two dense integer polynomials (low degree first) by Kronecker substitution.
+/// Empty input gives an empty product.
+///
+/// ```
+/// use hensel_lab::poly::kronecker::mul_z;
+/// use rug::Integer;
+/// let a: Vec<Integer> = [1, -2, 3].iter().map(|&c| Integer::from(c)).collect();
+/// let b: Vec<Integer> = [-4, 0, 5].iter().map(|&c| Integer::from(c)).collect();
+/// let p = mul_z(&a, &b);
+/// let want: Vec<Integer> = [-4, 8, -7, -10, 15].iter().map(|&c| Integer::from(c)).collect();
+/// assert_eq!(p, want);
+/// ```
+pub fn mul_z(a: &[Integer], b: &[Integer]) -> Vec<Integer> {
+    if a.is_empty() || b.is_empty() {
+        return Vec::new();
+    }
+    let n = a.len() + b.len() - 1;
+    // |c_k| ≤ min(len)·max|a|·max|b| < 2^(ba + bb + log2 terms); two spare bits for the sign
+    // and the borrow
+    let s = slot_bits(max_bits(a), max_bits(b), a.len(), b.len());
+    mul_z_iter(a.iter(), b.iter(), std::ptr::eq(a, b), s, n)
+}
+
+fn mul_z_iter<'a>(
+    a: impl ExactSizeIterator<Item = &'a Integer>,
+    b: impl ExactSizeIterator<Item = &'a Integer>,
+    square: bool,
+    s: u64,
+    n: usize,
+) -> Vec<Integer> {
+    let pa = pack(a, s);
+    let prod = if square {
+        Integer::from(pa.square_ref())
+    } else {
+        let pb = pack(b, s);
+        pa * pb
+    };
+    unpack(&prod, s, n)
+}
+
+/// Slot width for a product of polynomials with these coefficient sizes and lengths.
+fn slot_bits(bits_a: u64, bits_b: u64, len_a: usize, len_b: usize) -> u64 {
+    let terms = len_a.min(len_b) as u64;
+    bits_a + bits_b + (64 - terms.leading_zeros() as u64) + 2
+}
+
+/// An integer polynomial and a positive common denominator with `p = num / den`.
+fn common_denominator(p: &[Rational]) -> (Vec<Integer>, Integer) {
+    let mut den = Integer::from(1);
+    for c in p {
+        if *c.denom() != 1 {
+            den.lcm_mut(c.denom());
+        }
+    }
+    let num = p
+        .iter()
+        .map(|c| {
+            if *c.denom() == den {
+                c.numer().clone()
+            } else {
+                Integer::from(c.numer() * Integer::from(den.div_exact_ref(c.denom())))
+            }
+        })
+        .collect();
+    (num, den)
+}
+
+/// The product of two dense polynomials over Q (low degree first) through a common
+/// denominator and [`mul_z`]; every coefficient of the result is canonical.
+///
+/// ```
+/// use hensel_lab::poly::kronecker::mul_q;
+/// use rug::Rational;
+/// let a = vec![Rational::from((1, 2)), Rational::from((-1, 3))];
+/// let b = vec![Rational::from((3, 4)), Rational::from(1), Rational::from((5, 6))];
+/// let p = mul_q(&a, &b);
+/// assert_eq!(p[0], Rational::from((3, 8)));
+/// assert_eq!(p[1], Rational::from((1, 4)));     // 1/2 − 1/4
+/// assert_eq!(p[3], Rational::from((-5, 18)));
+/// ```
+pub fn mul_q(a: &[Rational], b: &[Rational]) -> Vec<Rational> {
+    if a.is_empty() || b.is_empty() {
+        return Vec::new();
+    }
+    let n = a.len() + b.len() - 1;
+    let integral = |p: &[Rational]| p.iter().all(|c| *c.denom() == 1);
+    if integral(a) && integral(b) {
+        // over Z: read the numerators in place, no copies
+        let bits = |p: &[Rational]| p.iter().map(|c| bits(c.numer())).max().unwrap_or(0);
+        let s = slot_bits(bits(a), bits(b), a.len(), b.len());
+        let prod = mul_z_iter(
+            a.iter().map(|c| c.numer()),
+            b.iter().map(|c| c.numer()),
+            std::ptr::eq(a, b),
+            s,
+            n,
+        );
+        return canonical(prod, &Integer::from(1));
+    }
+    let (na, da) = common_denominator(a);
+    if std::ptr::eq(a, b) {
+        let d = Integer::from(da.square_ref());
+        return canonical(mul_z(&na, &na), &d);
+    }
+    let (nb, db) = common_denominator(b);
+    let d = Integer::from(&da * &db);
+    canonical(mul_z(&na, &nb), &d)
+}
+
+fn canonical(num: Vec<Integer>, den: &Integer) -> Vec<Rational> {
+    if *den == 1 {
+        return num.into_iter().map(Rational::from).collect();
+    }
+    let one = |c: Integer| Rational::from((c, den.clone()));
+    if num.len() >= PARALLEL_MIN_LEN {
+        num.into_par_iter().map(one).collect()
+    } else {
+        num.into_iter().map(one).collect()
+    }
+}

@@ -1,0 +1,108 @@
+//! The fast products against the reference schoolbook products: Kronecker substitution over Z
+//! and Q (common denominator) for dense polynomials, with coefficient sizes that cross limb
+//! boundaries and slots of every width.
+
+mod common;
+
+use hensel_lab::domain::RationalField;
+use hensel_lab::poly::DensePoly;
+use hensel_lab::poly::kronecker::{mul_q, mul_z};
+use proptest::prelude::*;
+use rug::{Integer, Rational};
+
+/// A signed integer of up to `max_bits` bits (including zero and ±(2^k − 1) extremes).
+fn big_int(max_bits: u32) -> impl Strategy<Value = Integer> {
+    (0u32..=max_bits, any::<u64>(), any::<bool>(), 0u8..4).prop_map(|(bits, seed, neg, kind)| {
+        let mut x = match kind {
+            // all ones: the slot-extreme values
+            0 => (Integer::from(1) << bits) - 1u32,
+            1 => Integer::new(),
+            _ => {
+                // a splitmix64 stream of words, cut to `bits` bits
+                let mut z = seed;
+                let words: Vec<u64> = (0..bits.div_ceil(64).max(1))
+                    .map(|_| {
+                        z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+                        let mut w = z;
+                        w = (w ^ (w >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+                        w = (w ^ (w >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+                        w ^ (w >> 31)
+                    })
+                    .collect();
+                Integer::from_digits(&words, rug::integer::Order::Lsf).keep_bits(bits)
+            }
+        };
+        if neg {
+            x = -x;
+        }
+        x
+    })
+}
+
+fn schoolbook_z(a: &[Integer], b: &[Integer]) -> Vec<Integer> {
+    if a.is_empty() || b.is_empty() {
+        return Vec::new();
+    }
+    let mut out = vec![Integer::new(); a.len() + b.len() - 1];
+    for (i, x) in a.iter().enumerate() {
+        for (j, y) in b.iter().enumerate() {
+            out[i + j] += Integer::from(x * y);
+        }
+    }
+    out
+}
+
+proptest! {
+    #![proptest_config(common::config(2.0))]
+
+    /// Kronecker over Z equals the schoolbook product coefficient by coefficient (the
+    /// reference keeps trailing zeros, as does `mul_z`).
+    #[test]
+    fn kronecker_z_matches_schoolbook(
+        a in prop::collection::vec(big_int(200), 0..40),
+        b in prop::collection::vec(big_int(130), 0..40),
+    ) {
+        prop_assert_eq!(mul_z(&a, &b), schoolbook_z(&a, &b));
+    }
+
+    /// Squaring (the aliasing path) agrees too.
+    #[test]
+    fn kronecker_z_square(a in prop::collection::vec(big_int(100), 1..30)) {
+        prop_assert_eq!(mul_z(&a, &a), schoolbook_z(&a, &a));
+    }
+
+    /// Over Q the common-denominator product equals the schoolbook product of canonical
+    /// rationals.
+    #[test]
+    fn kronecker_q_matches_schoolbook(
+        a in common::dense_q_deg(0, 30),
+        b in common::dense_q_deg(0, 30),
+    ) {
+        let want = a.mul_schoolbook(&b);
+        let got = mul_q(a.coeffs(), b.coeffs());
+        prop_assert!(DensePoly::new(RationalField, got).eq_exact(&want));
+        prop_assert!(a.mul(&b).eq_exact(&want));
+    }
+
+    /// Integer-valued rationals (the Z fast path inside `mul_q`) with large coefficients.
+    #[test]
+    fn dense_mul_integer_rationals(
+        a in prop::collection::vec(big_int(90), 0..25),
+        b in prop::collection::vec(big_int(70), 0..25),
+    ) {
+        let q = |v: &[Integer]| DensePoly::new(RationalField, v.iter().map(|x| Rational::from(x.clone())).collect());
+        let (pa, pb) = (q(&a), q(&b));
+        prop_assert!(pa.mul(&pb).eq_exact(&pa.mul_schoolbook(&pb)));
+    }
+}
+
+#[test]
+fn kronecker_handles_long_operands_and_cancellation() {
+    // (x − 1)·(1 + x + … + x^999) = x^1000 − 1: every middle coefficient cancels to zero
+    let ones = vec![Integer::from(1); 1000];
+    let p = mul_z(&[Integer::from(-1), Integer::from(1)], &ones);
+    assert_eq!(p.len(), 1001);
+    assert_eq!(p[0], -1);
+    assert_eq!(p[1000], 1);
+    assert!(p[1..1000].iter().all(|c| *c == 0));
+}
