@@ -235,6 +235,9 @@ fn t2(o: &Opts) {
             inner,
             json!({"sqf": sqf_json(&f)}),
         );
+        if name != "sqf_zeng50" {
+            continue; // the PRS GCD takes seconds to minutes on the random products
+        }
         let (times, inner, f) = time(o, || squarefree_yun(&p).unwrap());
         emit(
             name,
