@@ -17,7 +17,7 @@ use hensel_lab::algorithms::gcd::{squarefree_yun, squarefree_yun_modular};
 use hensel_lab::algorithms::roots::roots_exact;
 use hensel_lab::algorithms::sqf::{SqfOptions, approx_squarefree};
 use hensel_lab::domain::{F64Field, RationalField};
-use hensel_lab::matrix::charpoly::charpoly_berkowitz;
+use hensel_lab::matrix::charpoly::{charpoly_berkowitz, charpoly_modular};
 use hensel_lab::matrix::parse_matrix;
 use hensel_lab::poly::{DensePoly, MultiPoly, Series, parse_exact};
 use rug::{Integer, Rational};
@@ -325,6 +325,8 @@ fn t4(o: &Opts) {
             let terms: usize = p.coeffs().iter().map(|c| c.len()).sum();
             json!({"eval_mod": acc, "terms": terms})
         };
+        let (times, inner, cp) = time(o, || charpoly_modular(&m).unwrap());
+        emit(name, "charpoly_modular", &times, inner, check(&cp));
         let (times, inner, cp) = time(o, || charpoly_berkowitz(&m).unwrap());
         emit(name, "charpoly_berkowitz", &times, inner, check(&cp));
     }

@@ -6,7 +6,7 @@ mod common;
 use hensel_lab::domain::{F64Field, Magnitude, MpfrField, RationalField, Ring, ZeroTest};
 use hensel_lab::matrix::blocks::{block_structure, charpoly_by_blocks};
 use hensel_lab::matrix::charpoly::{
-    charpoly_berkowitz, charpoly_hessenberg, charpoly_interpolation,
+    charpoly_berkowitz, charpoly_hessenberg, charpoly_interpolation, charpoly_modular,
 };
 use hensel_lab::matrix::{Matrix, parse_matrix};
 use hensel_lab::poly::{DensePoly, MultiPoly, MultiPolyRing, Vars};
@@ -90,6 +90,31 @@ proptest! {
     fn cayley_hamilton_over_q_ab(a in poly_ring_matrix(3)) {
         let p = charpoly_berkowitz(&a).unwrap();
         prop_assert!(eval_at_matrix(&p, &a).is_zero());
+    }
+
+    /// The modular method (evaluation mod 62-bit primes, simplex interpolation, CRT) equals
+    /// Berkowitz exactly, with rational entries of degree ≤ 1 per variable (total degree up
+    /// to 2) in two parameters.
+    #[test]
+    fn modular_equals_berkowitz_over_q_ab(a in poly_ring_matrix(5)) {
+        prop_assert!(charpoly_modular(&a).unwrap().eq_exact(&charpoly_berkowitz(&a).unwrap()));
+    }
+
+    /// The same with entries of higher degree and large integer coefficients (several primes).
+    #[test]
+    fn modular_equals_berkowitz_large_entries(
+        entries in prop::collection::vec(common::multi_q(&["x", "a", "b"], 2, 3), 9),
+        big in 1u64..u64::MAX,
+    ) {
+        let vars = Vars::new(["x", "a", "b"]).unwrap();
+        let ring = MultiPolyRing::new(RationalField, vars);
+        let scale = Rational::from(big) * Rational::from(big);
+        let data = entries
+            .into_iter()
+            .map(|e| e.filter_terms(|m| m[0] == 0).scale(&scale))
+            .collect();
+        let a = Matrix::new(ring, 3, 3, data).unwrap();
+        prop_assert!(charpoly_modular(&a).unwrap().eq_exact(&charpoly_berkowitz(&a).unwrap()));
     }
 
     #[test]
@@ -205,9 +230,27 @@ fn matrix_file_errors_have_positions() {
     assert_eq!(block_structure(&m).blocks.len(), 2);
 }
 
+/// Constant matrices (no parameters) and non-square input.
+#[test]
+fn modular_charpoly_of_constant_and_empty_matrices() {
+    let m = parse_matrix("2 2\n1/2, 3\n-1, 4\n", Some("x")).unwrap();
+    assert!(
+        charpoly_modular(&m)
+            .unwrap()
+            .eq_exact(&charpoly_berkowitz(&m).unwrap())
+    );
+    assert_eq!(
+        charpoly_modular(&m).unwrap().to_string(),
+        charpoly_berkowitz(&m).unwrap().to_string()
+    );
+    let rect = parse_matrix("1 2\na, b\n", Some("x")).unwrap();
+    assert!(charpoly_modular(&rect).is_err());
+}
+
 /// The shared benchmark instances (data/bench/t4): our characteristic polynomial, evaluated
 /// at the checksum point modulo 2^31 − 1, equals the independently computed `eval_mod` of
 /// data/bench/expected.json (det(x·I − A) mod p of the numerically evaluated matrix).
+/// The modular method gives the same polynomial.
 #[test]
 fn benchmark_matrices_match_their_checksums() {
     let expected: serde_json::Value =
@@ -220,7 +263,9 @@ fn benchmark_matrices_match_their_checksums() {
         ))
         .unwrap();
         let m = parse_matrix(&text, Some("x")).unwrap();
-        let cp = MultiPoly::from_univariate(0, &charpoly_berkowitz(&m).unwrap()).unwrap();
+        let berk = charpoly_berkowitz(&m).unwrap();
+        assert!(charpoly_modular(&m).unwrap().eq_exact(&berk), "{name}");
+        let cp = MultiPoly::from_univariate(0, &berk).unwrap();
         let point: Vec<Rational> = cp
             .vars()
             .names()

@@ -8,9 +8,13 @@
 //!   grid, take Hessenberg characteristic polynomials over Q there, interpolate. A method that
 //!   shares no code path with Berkowitz, used to cross-check it.
 //!
+//! * [`charpoly_modular`] — for matrices over Q[t1..tk]: evaluation at integer points,
+//!   Hessenberg modulo 62-bit primes, interpolation on a simplex grid, Chinese remaindering.
+//!
 //! [`charpoly`] dispatches to Berkowitz.
 
 use super::Matrix;
+pub use super::modular::charpoly_modular;
 use crate::domain::{Field, RationalField, Ring, ZeroTest};
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, MultiPolyRing};
