@@ -106,3 +106,85 @@ fn kronecker_handles_long_operands_and_cancellation() {
     assert_eq!(p[1000], 1);
     assert!(p[1..1000].iter().all(|c| *c == 0));
 }
+
+/// The reference product of two sparse polynomials: every pair of terms, summed in a map.
+fn reference_product(
+    a: &hensel_lab::poly::MultiPoly<RationalField>,
+    b: &hensel_lab::poly::MultiPoly<RationalField>,
+    max_total: Option<u32>,
+) -> std::collections::BTreeMap<Vec<u32>, Rational> {
+    let mut out = std::collections::BTreeMap::new();
+    for (ea, ca) in a.terms() {
+        for (eb, cb) in b.terms() {
+            let e: Vec<u32> = ea.iter().zip(eb).map(|(x, y)| x + y).collect();
+            if max_total.is_some_and(|m| e.iter().sum::<u32>() > m) {
+                continue;
+            }
+            *out.entry(e).or_insert_with(Rational::new) += Rational::from(ca * cb);
+        }
+    }
+    out.retain(|_, c| *c.numer() != 0);
+    out
+}
+
+fn as_map(
+    p: &hensel_lab::poly::MultiPoly<RationalField>,
+) -> std::collections::BTreeMap<Vec<u32>, Rational> {
+    p.terms().map(|(e, c)| (e.to_vec(), c.clone())).collect()
+}
+
+/// Integer coefficients up to ±2^62 (the `i128` fast path), some beyond 2^63 (the fallback
+/// to the ring's arithmetic), and rationals.
+fn mixed_coeff() -> impl Strategy<Value = Rational> {
+    prop_oneof![
+        (-99i64..=99).prop_map(Rational::from),
+        (i64::MIN..=i64::MAX).prop_map(Rational::from),
+        any::<u64>().prop_map(|x| Rational::from(Integer::from(x) * 4u32)),
+        common::rational(),
+    ]
+}
+
+fn sparse_xyz(
+    max_terms: usize,
+    max_exp: u32,
+    coeff: impl Strategy<Value = Rational>,
+) -> impl Strategy<Value = hensel_lab::poly::MultiPoly<RationalField>> {
+    prop::collection::vec(
+        (prop::collection::vec(0..=max_exp, 3), coeff),
+        0..=max_terms,
+    )
+    .prop_map(|t| {
+        hensel_lab::poly::MultiPoly::from_terms(
+            RationalField,
+            hensel_lab::poly::Vars::new(["x", "y", "z"]).unwrap(),
+            t,
+        )
+    })
+}
+
+proptest! {
+    #![proptest_config(common::config(2.0))]
+
+    /// Multivariate products (small-integer `i128` path, its overflow guard, and the generic
+    /// path) equal the all-pairs reference.
+    #[test]
+    fn multivariate_mul_matches_reference(
+        a in sparse_xyz(25, 6, mixed_coeff()),
+        b in sparse_xyz(25, 6, mixed_coeff()),
+    ) {
+        prop_assert_eq!(as_map(&a.mul(&b)), reference_product(&a, &b, None));
+    }
+
+    /// Only integer coefficients of at most 7 bits (always the `i128` path), truncated at a
+    /// total degree: `Series::mul` equals the filtered reference.
+    #[test]
+    fn truncated_integer_mul_matches_reference(
+        a in sparse_xyz(40, 5, (-99i64..=99).prop_map(Rational::from)),
+        b in sparse_xyz(40, 5, (-99i64..=99).prop_map(Rational::from)),
+        order in 0u32..12,
+    ) {
+        let s = hensel_lab::poly::Series::new(a.clone(), order)
+            .mul(&hensel_lab::poly::Series::new(b.clone(), order));
+        prop_assert_eq!(as_map(&s.to_poly()), reference_product(&a, &b, Some(order)));
+    }
+}

@@ -576,6 +576,14 @@ impl<R: Ring> MultiPoly<R> {
         let r = &self.ring;
         let ka: Vec<u64> = self.terms().map(|(e, _)| pack.pack(e)).collect();
         let kb: Vec<u64> = other.terms().map(|(e, _)| pack.pack(e)).collect();
+        // the second operand by ascending weight, so that each row stops at the truncation
+        let mut order_b: Vec<usize> = (0..other.len()).collect();
+        order_b.sort_by_key(|&j| wb[j]);
+        if let Some(p) =
+            self.mul_packed_small_integers(other, pack, &ka, &kb, wa, wb, &order_b, max)
+        {
+            return p;
+        }
         let mut index: std::collections::HashMap<u64, usize, PackedKeyHasher> =
             std::collections::HashMap::with_capacity_and_hasher(
                 self.len() + other.len(),
@@ -584,10 +592,11 @@ impl<R: Ring> MultiPoly<R> {
         let mut keys: Vec<u64> = Vec::new();
         let mut acc: Vec<R::Element> = Vec::new();
         for (i, ca) in self.coeffs.iter().enumerate() {
-            for (j, cb) in other.coeffs.iter().enumerate() {
+            for &j in &order_b {
                 if wa[i] + wb[j] > max {
-                    continue;
+                    break;
                 }
+                let cb = &other.coeffs[j];
                 let k = ka[i] + kb[j];
                 match index.entry(k) {
                     std::collections::hash_map::Entry::Occupied(o) => {
@@ -607,6 +616,109 @@ impl<R: Ring> MultiPoly<R> {
             pack.unpack(k, &mut exps[t * n..(t + 1) * n]);
         }
         self.assemble_sorted(exps, acc)
+    }
+
+    /// The packed product when every coefficient is a machine integer ([`Ring::to_small_integer`])
+    /// and no sum can overflow `i128`: products and sums in `i128`, monomials located through a
+    /// direct table when the packed key space is small (else a hash table). `None` when the
+    /// coefficients do not qualify.
+    #[allow(clippy::too_many_arguments)]
+    fn mul_packed_small_integers(
+        &self,
+        other: &Self,
+        pack: &MonomialPacking,
+        ka: &[u64],
+        kb: &[u64],
+        wa: &[u64],
+        wb: &[u64],
+        order_b: &[usize],
+        max: u64,
+    ) -> Option<Self> {
+        let r = &self.ring;
+        let ia: Vec<i64> = self
+            .coeffs
+            .iter()
+            .map(|c| r.to_small_integer(c))
+            .collect::<Option<_>>()?;
+        let ib: Vec<i64> = other
+            .coeffs
+            .iter()
+            .map(|c| r.to_small_integer(c))
+            .collect::<Option<_>>()?;
+        let bits = |v: &[i64]| {
+            64 - v
+                .iter()
+                .map(|x| x.unsigned_abs())
+                .max()
+                .unwrap_or(0)
+                .leading_zeros()
+        };
+        let terms = self.len().min(other.len()) as u64;
+        if bits(&ia) + bits(&ib) + (64 - terms.leading_zeros()) > 126 {
+            return None;
+        }
+        // every packed key of the product is at most the packing of all masks
+        let key_space: u128 = pack
+            .shifts
+            .iter()
+            .zip(&pack.masks)
+            .map(|(&s, &m)| (m as u128) << s)
+            .sum::<u128>()
+            + 1;
+        let mut keys: Vec<u64> = Vec::new();
+        let mut acc: Vec<i128> = Vec::new();
+        if key_space <= 1 << 22 {
+            let mut slot = vec![u32::MAX; key_space as usize];
+            for (i, &x) in ia.iter().enumerate() {
+                let x = x as i128;
+                for &j in order_b {
+                    if wa[i] + wb[j] > max {
+                        break;
+                    }
+                    let k = ka[i] + kb[j];
+                    let s = &mut slot[k as usize];
+                    if *s == u32::MAX {
+                        *s = acc.len() as u32;
+                        keys.push(k);
+                        acc.push(x * ib[j] as i128);
+                    } else {
+                        acc[*s as usize] += x * ib[j] as i128;
+                    }
+                }
+            }
+        } else {
+            let mut index: std::collections::HashMap<u64, usize, PackedKeyHasher> =
+                std::collections::HashMap::with_capacity_and_hasher(
+                    self.len() + other.len(),
+                    PackedKeyHasher,
+                );
+            for (i, &x) in ia.iter().enumerate() {
+                let x = x as i128;
+                for &j in order_b {
+                    if wa[i] + wb[j] > max {
+                        break;
+                    }
+                    let k = ka[i] + kb[j];
+                    match index.entry(k) {
+                        std::collections::hash_map::Entry::Occupied(o) => {
+                            acc[*o.get()] += x * ib[j] as i128;
+                        }
+                        std::collections::hash_map::Entry::Vacant(v) => {
+                            v.insert(acc.len());
+                            keys.push(k);
+                            acc.push(x * ib[j] as i128);
+                        }
+                    }
+                }
+            }
+        }
+        let n = self.vars.len();
+        let mut exps = vec![0u32; keys.len() * n];
+        for (t, &k) in keys.iter().enumerate() {
+            pack.unpack(k, &mut exps[t * n..(t + 1) * n]);
+        }
+        let coeffs = acc.into_iter().map(|c| r.from_i128(c)).collect();
+        Some(self.assemble_sorted(exps, coeffs))
     }
 
     fn mul_unpacked(&self, other: &Self, wa: &[u64], wb: &[u64], max: u64) -> Self {
