@@ -339,7 +339,11 @@ fn trim_mod(v: &mut Vec<u64>) {
 }
 
 /// Monic GCD over Z/m by Euclid; `None` if a leading coefficient is not invertible.
+/// For odd `m < 2^62` the loop runs in Montgomery form (no 128-bit division).
 fn gcd_mod(mut a: Vec<u64>, mut b: Vec<u64>, m: u64) -> Option<Vec<u64>> {
+    if m % 2 == 1 && m < 1 << 62 {
+        return gcd_mod_montgomery(a, b, m);
+    }
     trim_mod(&mut a);
     trim_mod(&mut b);
     while !b.is_empty() {
@@ -358,6 +362,34 @@ fn gcd_mod(mut a: Vec<u64>, mut b: Vec<u64>, m: u64) -> Option<Vec<u64>> {
     }
     let inv = inv_mod(*a.last()?, m)?;
     Some(a.iter().map(|&c| mul_mod(c, inv, m)).collect())
+}
+
+fn gcd_mod_montgomery(a: Vec<u64>, b: Vec<u64>, m: u64) -> Option<Vec<u64>> {
+    let f = crate::matrix::modular::Mont::new(m);
+    let mut a: Vec<u64> = a.iter().map(|&c| f.to_mont(c)).collect();
+    let mut b: Vec<u64> = b.iter().map(|&c| f.to_mont(c)).collect();
+    trim_mod(&mut a);
+    trim_mod(&mut b);
+    let inverse = |x: u64| {
+        // in Montgomery form; `None` for a non-unit (m not prime)
+        let y = f.inv(x);
+        (f.mul(x, y) == f.one()).then_some(y)
+    };
+    while !b.is_empty() {
+        let inv = inverse(*b.last()?)?;
+        let db = b.len() - 1;
+        while a.len() > db {
+            let da = a.len() - 1;
+            let q = f.mul(a[da], inv);
+            for (j, &bj) in b.iter().enumerate() {
+                a[da - db + j] = f.sub(a[da - db + j], f.mul(q, bj));
+            }
+            trim_mod(&mut a);
+        }
+        std::mem::swap(&mut a, &mut b);
+    }
+    let inv = inverse(*a.last()?)?;
+    Some(a.iter().map(|&c| f.from_mont(f.mul(c, inv))).collect())
 }
 
 #[cfg(test)]
@@ -606,7 +638,7 @@ fn divides_z(d: &[Integer], a: &[Integer]) -> Option<Vec<Integer>> {
             }
             let c = Integer::from(top.div_exact_ref(lead));
             for (j, dj) in d.iter().enumerate() {
-                r[k + j] -= Integer::from(&c * dj);
+                r[k + j] -= &c * dj; // GMP submul, no temporary
             }
             q[k] = c;
         }

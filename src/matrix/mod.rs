@@ -9,7 +9,7 @@
 
 pub mod blocks;
 pub mod charpoly;
-mod modular;
+pub(crate) mod modular;
 mod parse;
 
 pub use parse::{MAX_DIMENSION, parse_matrix};

@@ -16,8 +16,9 @@ const MAX_POINTS: usize = 2_000_000;
 // Montgomery arithmetic modulo a prime p < 2^62
 // ------------------------------------------------------------------------------------------
 
+/// Montgomery arithmetic modulo an odd `p < 2^62` (shared with the modular GCD).
 #[derive(Clone, Copy, Debug)]
-struct Mont {
+pub(crate) struct Mont {
     p: u64,
     /// −p^(−1) mod 2^64
     pinv: u64,
@@ -26,7 +27,7 @@ struct Mont {
 }
 
 impl Mont {
-    fn new(p: u64) -> Self {
+    pub(crate) fn new(p: u64) -> Self {
         // Newton iteration for p^(−1) mod 2^64
         let mut inv: u64 = 1;
         for _ in 0..7 {
@@ -47,28 +48,28 @@ impl Mont {
         if u >= self.p { u - self.p } else { u }
     }
     #[inline(always)]
-    fn mul(&self, a: u64, b: u64) -> u64 {
+    pub(crate) fn mul(&self, a: u64, b: u64) -> u64 {
         self.redc(a as u128 * b as u128)
     }
     #[inline(always)]
-    fn add(&self, a: u64, b: u64) -> u64 {
+    pub(crate) fn add(&self, a: u64, b: u64) -> u64 {
         let s = a + b;
         if s >= self.p { s - self.p } else { s }
     }
     #[inline(always)]
-    fn sub(&self, a: u64, b: u64) -> u64 {
+    pub(crate) fn sub(&self, a: u64, b: u64) -> u64 {
         if a >= b { a - b } else { a + self.p - b }
     }
-    fn to_mont(&self, a: u64) -> u64 {
+    pub(crate) fn to_mont(&self, a: u64) -> u64 {
         self.mul(a % self.p, self.r2)
     }
-    fn from_mont(&self, a: u64) -> u64 {
+    pub(crate) fn from_mont(&self, a: u64) -> u64 {
         self.redc(a as u128)
     }
-    fn one(&self) -> u64 {
+    pub(crate) fn one(&self) -> u64 {
         self.to_mont(1)
     }
-    fn pow(&self, mut b: u64, mut e: u64) -> u64 {
+    pub(crate) fn pow(&self, mut b: u64, mut e: u64) -> u64 {
         let mut r = self.one();
         while e > 0 {
             if e & 1 == 1 {
@@ -79,7 +80,7 @@ impl Mont {
         }
         r
     }
-    fn inv(&self, a: u64) -> u64 {
+    pub(crate) fn inv(&self, a: u64) -> u64 {
         self.pow(a, self.p - 2)
     }
     fn from_integer(&self, z: &Integer) -> u64 {
