@@ -270,11 +270,45 @@ fn hensel_lift_unchecked<F: Field>(
         .collect();
     let mut step_norms = Vec::with_capacity(order as usize);
     let ring = f.ring().clone();
+    // Incremental product: parts[i][j] is the u-homogeneous part of degree j of g[i], and
+    // partial[m][j] that of g[0]···g[m]. At step k only the degree-k part of the product is
+    // needed: partial[m][k] = Σ_t partial[m−1][t]·parts[m][k−t], O(k) homogeneous products
+    // per factor instead of the O(k²) of the whole truncated product.
+    let r = g.len();
+    let zero = MultiPoly::zero(ring.clone(), vars.clone());
+    let mut parts: Vec<Vec<MultiPoly<F>>> = g.iter().map(|gi| vec![gi.clone()]).collect();
+    let mut partial: Vec<Vec<MultiPoly<F>>> = vec![Vec::new(); r];
+    let hom = |partial: &[Vec<MultiPoly<F>>], parts: &[Vec<MultiPoly<F>>], m: usize, j: usize| {
+        if m == 0 {
+            return parts[0].get(j).cloned().unwrap_or_else(|| zero.clone());
+        }
+        let mut acc = zero.clone();
+        for t in 0..=j {
+            if let Some(p) = parts[m].get(j - t) {
+                acc.add_mul_assign(&partial[m - 1][t], p);
+            }
+        }
+        acc
+    };
+    for m in 0..r {
+        let h = hom(&partial, &parts, m, 0);
+        partial[m].push(h);
+    }
     for k in 1..=order as u64 {
-        let prod = product_truncated(&g, k, vars);
+        let kk = k as usize;
+        if kk >= 2 {
+            // the degree-(k−1) parts changed with the last corrections
+            for m in 0..r {
+                partial[m][kk - 1] = hom(&partial, &parts, m, kk - 1);
+            }
+        }
+        for m in 0..r {
+            let h = hom(&partial, &parts, m, kk);
+            partial[m].push(h);
+        }
         let delta = f
             .filter_terms(|e| u_degree(e) == k)
-            .sub(&prod.filter_terms(|e| u_degree(e) == k));
+            .sub(&partial[r - 1][kk]);
         step_norms.push(delta.norm_max());
         // group by u-monomial
         let mut groups: BTreeMap<Vec<u32>, Vec<(usize, F::Element)>> = BTreeMap::new();
@@ -301,7 +335,9 @@ fn hensel_lift_unchecked<F: Field>(
                     terms.push((e, a.clone()));
                 }
             }
-            g[i] = g[i].add(&MultiPoly::from_terms(ring.clone(), vars.clone(), terms));
+            let corr = MultiPoly::from_terms(ring.clone(), vars.clone(), terms);
+            g[i] = g[i].add(&corr);
+            parts[i].push(corr);
         }
     }
     Ok(HenselLift {
