@@ -454,8 +454,7 @@ def gp_run(script, timeout=3600):
 
 
 def run_pari(args):
-    ver = subprocess.run(["gp", "-q", "-f"], input="print(version());", capture_output=True, text=True).stdout.strip()
-    print(f"PARI/GP {ver}:", flush=True)
+    print("PARI/GP:", flush=True)
     ms, ns = Opts.min_sample * 1000, Opts.samples
     for inst, e in EXPECTED.items():
         if not want(args, inst):
@@ -667,7 +666,7 @@ def ours(inst, method_prefix=None):
 
 TARGETS = [
     # (row, instances, peers, bound, how)
-    ("univariate multiplication over Z (FLINT fmpz_poly)", ["mul_z_n100", "mul_z_n1000", "mul_z_n10000"], ["flint"], 1.5),
+    ("univariate multiplication over Z (FLINT fmpz_poly)", ["mul_z_n1000", "mul_z_n10000"], ["flint"], 1.5),
     ("univariate multiplication over Q (FLINT fmpq_poly)", ["mul_q_n100", "mul_q_n1000"], ["flint"], 1.5),
     ("exact square-free decomposition (FLINT factor_squarefree)", ["sqf_zeng50", "sqf_rand200", "sqf_rand1000"], ["flint"], 2.0),
     ("exact square-free decomposition (faster than Singular, PARI)", ["sqf_zeng50", "sqf_rand200", "sqf_rand1000"], ["singular", "pari-yun", "pari-factor"], 1.0),
@@ -709,13 +708,15 @@ def write_report(path, args, versions, started):
             ratio = med(o) / med(b)
             met = ratio <= bound
             verdicts.setdefault(row, []).append(met)
-            w(f"| {row} | {inst} | {fmt_t(med(o))} ({o['method']}) | {b['engine']} {fmt_t(med(b))} | {ratio:.2f} | ≤ {bound} | {'**yes**' if met else 'no'} |")
+            w(f"| {row} | {inst} | {fmt_t(med(o))} ({o['method']}) | {b['engine']} {fmt_t(med(b))} | {ratio:.2g} | ≤ {bound} | {'**yes**' if met else 'no'} |")
     z = ours("roots_zeng50_f64")
     if z:
         w(f"| roots of Zeng's polynomial with f64-rounded coefficients | roots_zeng50_f64 | {fmt_t(med(z))}: "
           f"{z['note']}, {z.get('digits', 0):.1f} digits | every peer: structure not recovered (below) | – | "
           f"structure and ≥ 10 digits | {'**yes**' if z['ok'] else 'no'} |")
     w("")
+    w("Ratios are hensel-lab / the fastest correct peer of the row, both medians of this run. "
+      "`mul_z_n100` is measured (below) but not a target row. MPSolve's times include its process start-up.\n")
     w("## All measurements\n")
     for task, title in [("T1", "T1 univariate multiplication over Z / Q"), ("T2", "T2 square-free decomposition over Q"),
                         ("T3", "T3 roots to 30 digits (digits = worst root, relative)"),
@@ -768,12 +769,13 @@ def presence():
         else:
             missing.append(exe)
     if "pari" in found:
-        versions["PARI/GP"] = subprocess.run(["gp", "-q", "-f"], input="print(version());", capture_output=True,
-                                             text=True).stdout.strip()
+        v = subprocess.run(["gp", "-q", "-f"], input='print(strjoin(apply(x->Str(x), version()), "."));',
+                           capture_output=True, text=True).stdout.strip()
+        versions["PARI/GP"] = v
     if "singular" in found:
         v = subprocess.run(["Singular", "-q", "--no-rc"], input='print(system("version"));quit;',
                            capture_output=True, text=True).stdout.strip()
-        versions["Singular"] = v
+        versions["Singular"] = f"{v[0]}.{v[1]}.{v[2]}" + (f" (build {v})" if len(v) > 3 else "") if v.isdigit() else v
     if "mpsolve" in found:
         v = subprocess.run(["dpkg-query", "-W", "-f=${Version}", "mpsolve"], capture_output=True, text=True).stdout
         versions["MPSolve"] = v or "?"

@@ -5,7 +5,8 @@
 //!   modular GCD and an approximate GCD; they get their own names.)
 //! * [`proves_squarefree_mod_p`] — a fast sufficient test for square-freeness: one GCD of
 //!   `p` and `p'` modulo a 61-bit prime.
-//! * [`squarefree_q`] — the square-free decomposition, dispatching to [`squarefree_yun`].
+//! * [`squarefree_q`] — the square-free decomposition, dispatching to [`squarefree_yun`]
+//!   (small degrees) or [`squarefree_yun_modular`].
 //!
 //! # Why not Euclid over Q
 //! The plain Euclidean algorithm over Q keeps every remainder with fully reduced rational
@@ -132,15 +133,25 @@ pub fn proves_squarefree_mod_p(p: &DensePoly<RationalField>) -> bool {
 /// empty list.
 ///
 /// # Algorithm
-/// Dispatches to [`squarefree_yun`].
+/// Yun's algorithm: up to degree [`SQUAREFREE_PRS_MAX_DEGREE`] with the primitive remainder
+/// sequence ([`squarefree_yun`], fastest on small inputs), above with modular GCDs
+/// ([`squarefree_yun_modular`]; the PRS's coefficient growth makes it orders of magnitude
+/// slower there: 0.4 s against 2.5 ms at degree 200). Both give the same decomposition.
 ///
 /// # Errors
 /// [`Error::InvalidInput`] for the zero polynomial.
 pub fn squarefree_q(
     p: &DensePoly<RationalField>,
 ) -> Result<Vec<(DensePoly<RationalField>, usize)>> {
-    squarefree_yun(p)
+    if p.degree().is_some_and(|d| d > SQUAREFREE_PRS_MAX_DEGREE) {
+        squarefree_yun_modular(p)
+    } else {
+        squarefree_yun(p)
+    }
 }
+
+/// The degree up to which [`squarefree_q`] uses the primitive remainder sequence.
+pub const SQUAREFREE_PRS_MAX_DEGREE: usize = 60;
 
 /// Yun's square-free decomposition over Q (see [`squarefree_q`] for the result).
 ///
