@@ -95,7 +95,7 @@ fn q_mod(q: &Rational) -> u64 {
     let n = Integer::from(q.numer().modulo_ref(&p));
     let d = Integer::from(q.denom().modulo_ref(&p));
     let di = d.invert(&p).expect("denominator invertible mod p");
-    Integer::from(n * di).modulo(&p).to_u64().expect("fits")
+    (n * di).modulo(&p).to_u64().expect("fits")
 }
 
 fn point(name: &str) -> u64 {

@@ -283,9 +283,9 @@ fn hensel_lift_unchecked<F: Field>(
             return parts[0].get(j).cloned().unwrap_or_else(|| zero.clone());
         }
         let mut acc = zero.clone();
-        for t in 0..=j {
+        for (t, q) in partial[m - 1].iter().enumerate().take(j + 1) {
             if let Some(p) = parts[m].get(j - t) {
-                acc.add_mul_assign(&partial[m - 1][t], p);
+                acc.add_mul_assign(q, p);
             }
         }
         acc

@@ -147,6 +147,7 @@ pub trait Ring: Clone + fmt::Debug + PartialEq + Send + Sync + 'static {
     }
 
     /// The image of a 128-bit integer (correctly rounded for inexact rings).
+    #[allow(clippy::wrong_self_convention)] // like `from_i64`: the ring is the context
     fn from_i128(&self, n: i128) -> Self::Element {
         self.from_rational(&Rational::from(n))
     }

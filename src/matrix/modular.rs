@@ -26,6 +26,7 @@ pub(crate) struct Mont {
     r2: u64,
 }
 
+#[allow(clippy::wrong_self_convention)] // to_mont / from_mont convert values, not self
 impl Mont {
     pub(crate) fn new(p: u64) -> Self {
         // Newton iteration for p^(−1) mod 2^64
@@ -306,9 +307,9 @@ fn interpolate(f: &Mont, s: &Simplex, vals: &mut [u64], inv_small: &[u64]) {
                 line.extend(idx.iter().map(|&i| vals[i]));
                 if pass == 0 {
                     // nodes x_t = t: g_t ← (g_t − g_(t−1)) / j
-                    for j in 1..len {
+                    for (j, &inv_j) in inv_small.iter().enumerate().take(len).skip(1) {
                         for t in (j..len).rev() {
-                            line[t] = f.mul(f.sub(line[t], line[t - 1]), inv_small[j]);
+                            line[t] = f.mul(f.sub(line[t], line[t - 1]), inv_j);
                         }
                     }
                     for (t, &i) in idx.iter().enumerate() {
@@ -423,7 +424,7 @@ pub fn charpoly_modular(
         .map(|e| {
             e.terms()
                 .map(|(ex, c)| {
-                    let z = Integer::from(c.numer() * Integer::from(den.div_exact_ref(c.denom())));
+                    let z = c.numer() * Integer::from(den.div_exact_ref(c.denom()));
                     (active.iter().map(|&v| ex[v]).collect(), z)
                 })
                 .collect()

@@ -31,6 +31,7 @@ fn or_into(buf: &mut [u64], at: u64, x: &Integer) {
     let word = (at / 64) as usize;
     let shift = (at % 64) as u32;
     for (k, &d) in x.as_limbs().iter().enumerate() {
+        #[allow(clippy::unnecessary_cast)] // limb_t is u32 on some targets
         let d = d as u64;
         buf[word + k] |= d << shift;
         if shift != 0 {
@@ -97,6 +98,7 @@ fn extract(w: &[u64], at: u64, len: u64, out: &mut Vec<u64>) -> Integer {
 /// `|c_i| < 2^(s−2)`.
 fn unpack(v: &Integer, s: u64, n: usize) -> Vec<Integer> {
     let negative = v.cmp0() == std::cmp::Ordering::Less;
+    #[allow(clippy::unnecessary_cast)] // limb_t is u32 on some targets
     let w: Vec<u64> = v.as_limbs().iter().map(|&d| d as u64).collect();
     // slot i holds c_i − borrow_i + 2^s·borrow_(i+1) where borrow_(i+1) = [c_i − borrow_i < 0];
     // the raw slot r_i, read independently, determines c_i once the borrow in is known:
@@ -196,7 +198,7 @@ fn common_denominator(p: &[Rational]) -> (Vec<Integer>, Integer) {
             if *c.denom() == den {
                 c.numer().clone()
             } else {
-                Integer::from(c.numer() * Integer::from(den.div_exact_ref(c.denom())))
+                c.numer() * Integer::from(den.div_exact_ref(c.denom()))
             }
         })
         .collect();
