@@ -626,6 +626,24 @@ def run_mpsolve(args):
 # --------------------------------------------------------------------------------------
 
 
+def merge_passes():
+    """One row per (instance, engine, method): the samples of every pass, ok in every pass,
+    and the per-pass medians for the report."""
+    merged = {}
+    for r in RESULTS:
+        key = (r["instance"], r["engine"], r["method"])
+        if key not in merged:
+            merged[key] = dict(r, passes=[statistics.median(r["times"])])
+        else:
+            m = merged[key]
+            m["times"] = m["times"] + r["times"]
+            m["ok"] = m["ok"] and r["ok"]
+            m["passes"].append(statistics.median(r["times"]))
+            if "digits" in r:
+                m["digits"] = min(m.get("digits", r["digits"]), r["digits"])
+    RESULTS[:] = list(merged.values())
+
+
 def machine():
     cpu, cores = "?", os.cpu_count()
     try:
@@ -688,7 +706,8 @@ def write_report(path, args, versions, started):
       f"load average at the end of the run {load[0]:.2f} / {load[1]:.2f} / {load[2]:.2f} "
       f"(the machine is shared with other builds: treat differences below ~25% as noise).\n")
     w("**Versions**: " + "; ".join(f"{k} {v}" for k, v in versions.items()) + ".\n")
-    w(f"**Method**: median of {Opts.samples} samples per call, each sample repeating the call until it lasts at least "
+    w(f"**Method**: {args.passes} independent pass(es) of the whole suite (hensel-lab, then each peer); median of "
+      f"all {Opts.samples}·{args.passes} samples per call (the per-pass medians are listed), each sample repeating the call until it lasts at least "
       f"{Opts.min_sample * 1000:.0f} ms; spread = (max − min) / median. Only the operation on parsed objects is timed "
       "(MPSolve: the whole command line, start-up shown). ok = the answer matches `data/bench/expected.json` "
       "(T1 SHA-256 of the coefficients; T2 degrees, multiplicities and the monic factors mod 2^31−1; T3 every root "
@@ -722,14 +741,14 @@ def write_report(path, args, versions, started):
                         ("T3", "T3 roots to 30 digits (digits = worst root, relative)"),
                         ("T4", "T4 characteristic polynomial over Q[a,b,c]"), ("T5", "T5 truncated trivariate multiplication")]:
         w(f"### {title}\n")
-        w("| instance | engine | method | median | min–max (spread) | ok | notes |")
-        w("|---|---|---|---|---|---|---|")
+        w("| instance | engine | method | median | passes | min–max (spread) | ok | notes |")
+        w("|---|---|---|---|---|---|---|---|")
         for inst, e in EXPECTED.items():
             if e["task"] != task:
                 continue
             for r in sorted([r for r in RESULTS if r["instance"] == inst], key=med):
                 t = r["times"]
-                w(f"| {inst} | {r['engine']} | {r['method']} | {fmt_t(med(r))} | {fmt_t(min(t))}–{fmt_t(max(t))} "
+                w(f"| {inst} | {r['engine']} | {r['method']} | {fmt_t(med(r))} | {' / '.join(fmt_t(x) for x in r.get('passes', []))} | {fmt_t(min(t))}–{fmt_t(max(t))} "
                   f"({spread(r) * 100:.0f}%) | {'yes' if r['ok'] else '**NO**'} | {r['note']} |")
         w("")
     notes = os.path.join(ROOT, "benches", "peers", "notes.md")
@@ -787,7 +806,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--samples", type=int, default=7)
     ap.add_argument("--min-sample-ms", type=float, default=50)
-    ap.add_argument("--quick", action="store_true", help="3 samples of >= 20 ms")
+    ap.add_argument("--quick", action="store_true", help="3 samples of >= 20 ms, one pass")
+    ap.add_argument("--passes", type=int, default=2, help="independent passes of the whole suite (default 2)")
     ap.add_argument("--only", help="comma-separated instance-name prefixes")
     ap.add_argument("--skip-missing", action="store_true", help="leave missing peers out instead of stopping")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "benchmarks.md"))
@@ -795,7 +815,7 @@ def main():
     args = ap.parse_args()
     Opts.samples, Opts.min_sample = args.samples, args.min_sample_ms / 1000
     if args.quick:
-        Opts.samples, Opts.min_sample = 3, 0.02
+        Opts.samples, Opts.min_sample, args.passes = 3, 0.02, 1
     with open(os.path.join(DATA, "expected.json")) as f:
         EXPECTED = json.load(f)["instances"]
     found, versions, missing = presence()
@@ -808,15 +828,19 @@ def main():
             sys.exit("nothing was installed; install the peers above or pass --skip-missing")
     started = time.time()
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-    run_hensel(args)
-    if found.get("flint"):
-        run_flint(args)
-    if found.get("pari"):
-        run_pari(args)
-    if found.get("singular"):
-        run_singular(args)
-    if found.get("mpsolve"):
-        run_mpsolve(args)
+    for p in range(args.passes):
+        if args.passes > 1:
+            print(f"pass {p + 1} of {args.passes}", flush=True)
+        run_hensel(args)
+        if found.get("flint"):
+            run_flint(args)
+        if found.get("pari"):
+            run_pari(args)
+        if found.get("singular"):
+            run_singular(args)
+        if found.get("mpsolve"):
+            run_mpsolve(args)
+    merge_passes()
     if args.json:
         with open(args.json, "w") as f:
             json.dump(RESULTS, f, indent=1)
