@@ -19,7 +19,8 @@ use rug::{Integer, Rational};
 /// Below this many coefficients in the shorter operand the schoolbook product is used.
 pub const KRONECKER_MIN_LEN: usize = 4;
 
-/// Work (in output coefficients) above which the unpacking and canonicalisation run on rayon.
+/// Output length above which the canonicalisation over Q (one GCD per coefficient) runs on
+/// rayon.
 const PARALLEL_MIN_LEN: usize = 256;
 
 fn bits(x: &Integer) -> u64 {
@@ -103,17 +104,12 @@ fn unpack(v: &Integer, s: u64, n: usize) -> Vec<Integer> {
     // slot i holds c_i − borrow_i + 2^s·borrow_(i+1) where borrow_(i+1) = [c_i − borrow_i < 0];
     // the raw slot r_i, read independently, determines c_i once the borrow in is known:
     // c_i = r_i + borrow_in − 2^s·[r_i + borrow_in ≥ 2^(s−1)]
-    let raw: Vec<Integer> = if n >= PARALLEL_MIN_LEN {
-        (0..n)
-            .into_par_iter()
-            .map_init(Vec::new, |buf, i| extract(&w, s * i as u64, s, buf))
-            .collect()
-    } else {
-        let mut buf = Vec::new();
-        (0..n)
-            .map(|i| extract(&w, s * i as u64, s, &mut buf))
-            .collect()
-    };
+    // sequential: the slots are cheap to read, and Integers allocated on rayon's threads and
+    // freed on the caller's cost more in the allocator than the parallel copy saves
+    let mut buf = Vec::new();
+    let raw: Vec<Integer> = (0..n)
+        .map(|i| extract(&w, s * i as u64, s, &mut buf))
+        .collect();
     let half = Integer::from(Integer::u_pow_u(2, (s - 1) as u32));
     let full = Integer::from(Integer::u_pow_u(2, s as u32));
     let mut borrow = false;
