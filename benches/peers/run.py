@@ -812,6 +812,7 @@ def main():
     ap.add_argument("--skip-missing", action="store_true", help="leave missing peers out instead of stopping")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "benchmarks.md"))
     ap.add_argument("--json", help="also write every measurement to this JSON file")
+    ap.add_argument("--from-json", help="only rewrite the report from a JSON file of an earlier run (--json)")
     args = ap.parse_args()
     Opts.samples, Opts.min_sample = args.samples, args.min_sample_ms / 1000
     if args.quick:
@@ -819,6 +820,16 @@ def main():
     with open(os.path.join(DATA, "expected.json")) as f:
         EXPECTED = json.load(f)["instances"]
     found, versions, missing = presence()
+    if args.from_json:
+        with open(args.from_json) as f:
+            saved = json.load(f)
+        if isinstance(saved, list):  # the format of the first version: defaults of the run
+            saved = {"results": saved, "samples": 7, "min_sample": 0.05, "passes": 2,
+                     "started": os.path.getmtime(args.from_json)}
+        RESULTS[:] = saved["results"]
+        Opts.samples, Opts.min_sample, args.passes = saved["samples"], saved["min_sample"], saved["passes"]
+        write_report(args.out, args, versions, saved["started"])
+        return
     if missing:
         print("missing peers:", file=sys.stderr)
         for m in missing:
@@ -843,7 +854,8 @@ def main():
     merge_passes()
     if args.json:
         with open(args.json, "w") as f:
-            json.dump(RESULTS, f, indent=1)
+            json.dump({"results": RESULTS, "samples": Opts.samples, "min_sample": Opts.min_sample,
+                       "passes": args.passes, "started": started}, f, indent=1)
     write_report(args.out, args, versions, started)
     bad = [r for r in RESULTS if not r["ok"] and r["instance"] != "roots_zeng50_f64"]
     if bad:
