@@ -671,10 +671,9 @@ proptest! {
     #![proptest_config(common::config(0.25))]
 
     /// Roots in ±[1, 3] (separation ≥ 1/2) with multiplicities 1..=4, every coefficient
-    /// perturbed by a relative η: at a tolerance 100η the most multiple structure on the
-    /// ladder is the true one, and its backward error is at most the noise level (the
-    /// unperturbed polynomial has the structure and is within η, normwise relative after
-    /// the diagonal (4.13) scaling).
+    /// perturbed by a relative η: at a tolerance 100η the true structure is on the ladder
+    /// with a backward error at most the noise level (the unperturbed polynomial has the
+    /// structure and is within η, normwise relative after the diagonal (4.13) scaling).
     #[test]
     fn noisy_known_structure_is_recovered(
         roots in prop::collection::btree_map(prop::sample::select(vec![-6i64, -5, -4, -3, -2, 2, 3, 4, 5, 6]), 1usize..=4, 2..=4),
@@ -692,13 +691,25 @@ proptest! {
         let r = MpfrField::new(128);
         let ladder = approx_squarefree(&p.change_field(&r).unwrap(), &SqfOptions::new(100.0 * eta)).unwrap();
         prop_assert!(!ladder.structures.is_empty());
-        let top = &ladder.structures[0];
-        prop_assert_eq!(&top.multiplicities, &want);
-        prop_assert!(top.backward_error.to_f64() <= eta * 1.001, "{} > {eta}", top.backward_error);
-        // the refined multiple roots are near the true ones
-        for c in &top.refined_centres {
+        // The true structure is on the ladder, within the noise level (the unperturbed
+        // polynomial has it and is within η), and its refined multiple roots are near the
+        // true ones. It need not be the *top* rung: with high multiplicities (e.g. four
+        // 4-fold roots in [1.5, 3]) a more multiple structure can lie within the tolerance
+        // 100η in the normwise relative metric, and the ladder rightly lists it first.
+        let found = ladder.structures.iter().find(|s| s.multiplicities == want);
+        prop_assert!(found.is_some(), "true structure {:?} not on the ladder {:?}", want,
+            ladder.structures.iter().map(|s| s.multiplicities.clone()).collect::<Vec<_>>());
+        let found = found.unwrap();
+        prop_assert!(found.backward_error.to_f64() <= eta * 1.001, "{} > {eta}", found.backward_error);
+        for c in &found.refined_centres {
             let x = r.to_f64(&c.re);
             prop_assert!(structure.iter().any(|(z, m)| *m >= 2 && (x - z.to_f64()).abs() < 1e-3));
+        }
+        // every rung above it is at least as multiple and within the tolerance
+        let total = |m: &[usize]| m.iter().sum::<usize>();
+        for s in ladder.structures.iter().take_while(|s| s.multiplicities != want) {
+            prop_assert!(total(&s.multiplicities) >= total(&want), "{:?} above {:?}", s.multiplicities, want);
+            prop_assert!(s.backward_error.to_f64() <= 100.0 * eta * 1.001);
         }
     }
 }
