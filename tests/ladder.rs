@@ -420,7 +420,7 @@ proptest! {
             let x = exact.coeff_of(e);
             let r = c.rad().to_rational().unwrap();
             if noise.iter().any(|n| n.as_slice() == e) {
-                prop_assert!(x.clone().abs() <= Rational::from(2 * r), "removed {:?} with exact {}", e, x);
+                prop_assert!(x.clone().abs() <= 2 * r, "removed {:?} with exact {}", e, x);
             } else {
                 prop_assert!(x != 0, "kept {:?}, exactly zero", e);
             }
@@ -430,7 +430,7 @@ proptest! {
             let kept = balls.terms().any(|(f, _)| f == e) && !noise.iter().any(|n| n.as_slice() == e);
             let bound = balls.terms().find(|(f, _)| *f == e).map(|(_, c)| c.rad().to_rational().unwrap());
             prop_assert!(bound.is_some(), "exactly non-zero term {:?} missing from the balls", e);
-            if x.clone().abs() > Rational::from(2 * bound.unwrap()) {
+            if x.clone().abs() > 2 * bound.unwrap() {
                 prop_assert!(kept, "term {:?} = {} above its bound was removed", e, x);
             }
         }

@@ -19,7 +19,7 @@ pub enum StudyInput {
     Paper,
     /// A polynomial (exact).
     Poly(MultiPoly<RationalField>),
-    /// A matrix over Q[params] (charpoly stage).
+    /// A matrix over Q\[params\] (charpoly stage).
     Matrix(Matrix<MultiPolyRing<RationalField>>),
     /// An aircraft file: its matrix A (charpoly) or its C = det(XI − A)/X (other stages).
     Aircraft(Box<Aircraft>),

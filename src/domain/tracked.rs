@@ -57,8 +57,8 @@ use crate::error::Result;
 use rug::Rational;
 use std::fmt;
 
-/// A value of the inner field with its first-order error scale (see the
-/// [module documentation](self)).
+/// A value of the inner field with its first-order error scale (see the module
+/// documentation of `domain::tracked`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Tracked<E> {
     /// The value, exactly as the inner field computes it.
@@ -74,8 +74,8 @@ pub struct Tracked<E> {
     pub cancellation: f64,
 }
 
-/// A real field whose elements carry a running error estimate; see the
-/// [module documentation](self).
+/// A real field whose elements carry a running error estimate; see the module documentation
+/// of `domain::tracked`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TrackedField<F> {
     inner: F,

@@ -166,7 +166,7 @@ impl Rung {
 /// A pipeline stage with its exact input.
 #[derive(Clone, Debug)]
 pub enum Stage {
-    /// `det(X·I − A)` of a matrix over Q[params]; outputs: every coefficient.
+    /// `det(X·I − A)` of a matrix over Q\[params\]; outputs: every coefficient.
     Charpoly {
         /// The matrix (its ring's first variable is the characteristic variable).
         matrix: Matrix<MultiPolyRing<RationalField>>,

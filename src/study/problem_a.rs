@@ -282,11 +282,12 @@ fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Vec<f64> {
         if a[col][col].abs() < 1e-12 {
             continue;
         }
+        let pivot_row = a[col].clone();
         for r in 0..n {
             if r != col {
-                let f = a[r][col] / a[col][col];
-                for c in col..n {
-                    a[r][c] -= f * a[col][c];
+                let f = a[r][col] / pivot_row[col];
+                for (x, p) in a[r].iter_mut().zip(&pivot_row).skip(col) {
+                    *x -= f * p;
                 }
                 b[r] -= f * b[col];
             }

@@ -84,6 +84,6 @@ pub fn root_locus(
 /// `n + 1` equally spaced exact rationals from `a` to `b`.
 pub fn grid(a: &Rational, b: &Rational, n: u32) -> Vec<Rational> {
     (0..=n)
-        .map(|i| Rational::from(a + Rational::from(b - a) * Rational::from((i, n.max(1)))))
+        .map(|i| a.clone() + Rational::from(b - a) * Rational::from((i, n.max(1))))
         .collect()
 }
