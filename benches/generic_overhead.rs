@@ -10,12 +10,12 @@
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use hensel_lab::algorithms::hensel::hensel_lift;
 use hensel_lab::algorithms::series_roots::taylor_root_newton;
-use hensel_lab::domain::{ConvertExact, F64Field, Field, MpfrField, Ring, ZeroTest, convert};
+use hensel_lab::domain::{F64Field, MpfrField, Ring, ZeroTest};
 use hensel_lab::model::{
     Aircraft, ConstantSet, build_model, model_charpoly, parse_assignments, substitute_values,
 };
-use hensel_lab::poly::{DensePoly, MultiPoly};
-use hensel_lab::study::example1::{PARAMS, cbar, printed_centre};
+use hensel_lab::poly::DensePoly;
+use hensel_lab::study::example1::{PARAMS, cbar, cluster_split_inputs, printed_centre};
 
 fn coeffs(n: usize, seed: u64) -> Vec<f64> {
     let mut s = seed;
@@ -81,30 +81,11 @@ fn bench_kernels(c: &mut Criterion) {
     g.finish();
 }
 
-fn hensel_setup<F: Field + ConvertExact>(
-    field: &F,
-    c: &MultiPoly<MpfrField>,
-) -> (MultiPoly<F>, Vec<DensePoly<F>>) {
-    let m = *c.ring();
-    let cf = c.map(field, |x| convert(&m, field, x).unwrap());
-    let f0 = DensePoly::new(
-        field.clone(),
-        cf.to_univariate(0)
-            .coeffs()
-            .iter()
-            .map(|p| p.constant_term())
-            .collect(),
-    );
-    let x3 = DensePoly::monomial(field.clone(), field.one(), 3);
-    let (q, _) = f0.div_rem(&x3).unwrap();
-    (cf, vec![x3, q])
-}
-
 fn bench_algorithms(c: &mut Criterion) {
     let base = cbar(256, &printed_centre(), 1e-10).unwrap();
     let m = MpfrField::new(53);
-    let (fp, fg) = hensel_setup(&F64Field, &base);
-    let (mp, mg) = hensel_setup(&m, &base);
+    let (fp, fg) = cluster_split_inputs(&F64Field, &base).unwrap();
+    let (mp, mg) = cluster_split_inputs(&m, &base).unwrap();
     let mut g = c.benchmark_group("hensel_cluster_factor_k10");
     g.sample_size(20);
     g.bench_function("generic_f64", |bn| {

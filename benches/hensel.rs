@@ -4,36 +4,16 @@
 
 use criterion::{BenchmarkId, Criterion, black_box, criterion_group, criterion_main};
 use hensel_lab::algorithms::hensel::hensel_lift;
-use hensel_lab::domain::{F64Field, Field, MpfrField, RationalField, ZeroTest, convert};
-use hensel_lab::poly::{DensePoly, MultiPoly};
-use hensel_lab::study::example1::{PARAMS, cbar, printed_centre};
-
-fn setup<F: Field + hensel_lab::domain::ConvertExact>(
-    field: &F,
-    c: &MultiPoly<MpfrField>,
-) -> (MultiPoly<F>, Vec<DensePoly<F>>) {
-    let m = *c.ring();
-    let cf = c.map(field, |x| convert(&m, field, x).unwrap());
-    let f0 = DensePoly::new(
-        field.clone(),
-        cf.to_univariate(0)
-            .coeffs()
-            .iter()
-            .map(|p| p.constant_term())
-            .collect(),
-    );
-    let x3 = DensePoly::monomial(field.clone(), field.one(), 3);
-    let (q, _) = f0.div_rem(&x3).unwrap();
-    (cf, vec![x3, q])
-}
+use hensel_lab::domain::{F64Field, MpfrField, RationalField, ZeroTest};
+use hensel_lab::study::example1::{PARAMS, cbar, cluster_split_inputs, printed_centre};
 
 fn bench_hensel(c: &mut Criterion) {
     let base = cbar(256, &printed_centre(), 1e-10).unwrap();
     let mut g = c.benchmark_group("hensel_cluster_factor_example1");
     g.sample_size(10);
-    let (f64p, f64g) = setup(&F64Field, &base);
-    let (mp, mg) = setup(&MpfrField::new(256), &base);
-    let (qp, qg) = setup(&RationalField, &base);
+    let (f64p, f64g) = cluster_split_inputs(&F64Field, &base).unwrap();
+    let (mp, mg) = cluster_split_inputs(&MpfrField::new(256), &base).unwrap();
+    let (qp, qg) = cluster_split_inputs(&RationalField, &base).unwrap();
     for k in [10u32, 20, 40] {
         g.bench_with_input(BenchmarkId::new("f64", k), &k, |b, &k| {
             b.iter(|| {

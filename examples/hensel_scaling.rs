@@ -12,11 +12,9 @@
 //! lower bound (the vectors and term arrays) for MPFR and Q.
 
 use hensel_lab::algorithms::hensel::hensel_lift;
-use hensel_lab::domain::{
-    ConvertExact, F64Field, Field, MpfrField, RationalField, ZeroTest, convert,
-};
-use hensel_lab::poly::{DensePoly, MultiPoly};
-use hensel_lab::study::example1::{PARAMS, cbar, printed_centre};
+use hensel_lab::domain::{ConvertExact, F64Field, Field, MpfrField, RationalField, ZeroTest};
+use hensel_lab::poly::MultiPoly;
+use hensel_lab::study::example1::{PARAMS, cbar, cluster_split_inputs, printed_centre};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
@@ -42,25 +40,6 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-fn setup<F: Field + ConvertExact>(
-    field: &F,
-    c: &MultiPoly<MpfrField>,
-) -> (MultiPoly<F>, Vec<DensePoly<F>>) {
-    let m = *c.ring();
-    let cf = c.map(field, |x| convert(&m, field, x).unwrap());
-    let f0 = DensePoly::new(
-        field.clone(),
-        cf.to_univariate(0)
-            .coeffs()
-            .iter()
-            .map(|p| p.constant_term())
-            .collect(),
-    );
-    let x3 = DensePoly::monomial(field.clone(), field.one(), 3);
-    let (q, _) = f0.div_rem(&x3).unwrap();
-    (cf, vec![x3, q])
-}
-
 /// (k, seconds (median of `reps`), peak bytes, allocations)
 fn measure<F: Field + ConvertExact>(
     field: &F,
@@ -68,7 +47,7 @@ fn measure<F: Field + ConvertExact>(
     ks: &[u32],
     test: &ZeroTest,
 ) -> Vec<(u32, f64, usize, usize)> {
-    let (p, g) = setup(field, base);
+    let (p, g) = cluster_split_inputs(field, base).unwrap();
     ks.iter()
         .map(|&k| {
             let mut times = Vec::new();

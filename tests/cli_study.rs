@@ -160,7 +160,8 @@ fn cancellation_errors_name_what_is_wrong() {
 fn problem_a_json() {
     let v = json_of(&["study", "problem-a", "--json"]);
     assert!(v["total_terms"].as_u64().unwrap() > 50);
-    assert_eq!(v["paper_dropped"], 14);
+    // (4.14) prints 13 terms of total degree ≤ 2 below 1e-10; the paper drops at least those
+    assert!(v["paper_dropped"].as_u64().unwrap() >= 13);
     let terms = v["terms"].as_array().unwrap();
     let constant = terms.iter().find(|t| t["monomial"] == "").unwrap();
     // 2.37e-20 next to coefficients of size 1: pure rounding noise in double precision

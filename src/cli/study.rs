@@ -78,13 +78,7 @@ fn univariate(p: &MultiPoly<RationalField>, var: &str) -> Result<DensePoly<Ratio
             "the sqf stage needs a univariate polynomial in {var}; give {name} a value with --at"
         )));
     }
-    let u = p.to_univariate(i);
-    Ok(DensePoly::new(
-        RationalField,
-        (0..=u.degree().unwrap_or(0))
-            .map(|k| u.coeff(k).constant_term())
-            .collect(),
-    ))
+    Ok(p.univariate_at_zero(i))
 }
 
 /// Builds the stage from the arguments.

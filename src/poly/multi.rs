@@ -360,6 +360,26 @@ impl<R: Ring> MultiPoly<R> {
         None
     }
 
+    /// `F` with every variable but the `i`-th set to 0, as a dense polynomial in that one:
+    /// `F(X, 0)` for `i = 0`.
+    ///
+    /// ```
+    /// use hensel_lab::poly::parse_exact;
+    /// let f = parse_exact("X^2 + X*u + 3 - u").unwrap();
+    /// // X^2 + 3 (a dense polynomial prints its variable as x)
+/// assert_eq!(f.univariate_at_zero(0).to_string(), "x^2 + 3");
+    /// ```
+    pub fn univariate_at_zero(&self, i: usize) -> DensePoly<R> {
+        DensePoly::new(
+            self.ring.clone(),
+            self.to_univariate(i)
+                .coeffs()
+                .iter()
+                .map(|c| c.constant_term())
+                .collect(),
+        )
+    }
+
     /// The constant term.
     pub fn constant_term(&self) -> R::Element {
         self.coeff_of(&vec![0; self.vars.len()])

@@ -13,12 +13,11 @@ use super::example1::{PARAMS, cbar_exact, printed_centre, scaled_polynomial_exac
 use super::ladder::Stage;
 use crate::algorithms::hensel::split_cluster;
 use crate::algorithms::roots::roots_exact;
-use crate::domain::{RationalField, ZeroTest};
+use crate::domain::ZeroTest;
 use crate::error::{Error, Result};
 use crate::model::{
     Aircraft, ConstantSet, build_model, model_charpoly, parse_assignments, substitute_values,
 };
-use crate::poly::DensePoly;
 use rug::Rational;
 
 #[doc(inline)]
@@ -39,15 +38,7 @@ pub fn paper_stages(order: u32) -> Result<Vec<(Stage, String)>> {
             .to_string(),
     )];
     let scaled = scaled_polynomial_exact()?;
-    let p = DensePoly::new(
-        RationalField,
-        scaled
-            .to_univariate(0)
-            .coeffs()
-            .iter()
-            .map(|c| c.constant_term())
-            .collect(),
-    );
+    let p = scaled.univariate_at_zero(0);
     stages.push((
         Stage::Squarefree { poly: p },
         "the paper's approximate square-free decompositions (k = 4, 3, 2) of P(X) = s⁸·C(X/s, 0, 0, 1/230)"
@@ -88,13 +79,8 @@ pub fn paper_stages(order: u32) -> Result<Vec<(Stage, String)>> {
     let c = model_charpoly(&model)?.c;
     let at = parse_assignments("alpha_m0=1/1000")?;
     let c1 = substitute_values(&c, &at)?;
-    let u = substitute_values(&c1, &parse_assignments("e_plus=0,f_plus=0")?)?.to_univariate(0);
-    let dense = DensePoly::new(
-        RationalField,
-        (0..=u.degree().unwrap_or(0))
-            .map(|k| u.coeff(k).constant_term())
-            .collect(),
-    );
+    // C(X, 0.001, 0, 0)
+    let dense = c1.univariate_at_zero(0);
     let roots = roots_exact(&dense, 40)?;
     let root = roots
         .roots

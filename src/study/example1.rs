@@ -8,7 +8,7 @@
 //! 5. Hensel lifting of `C̄(X, 0) = X³·G0` to order 4 in (alpha_m0, e_plus, f_plus).
 
 use crate::algorithms::hensel::{HenselLift, hensel_lift};
-use crate::domain::{Field, Magnitude, MpfrField, RationalField, Ring, ZeroTest};
+use crate::domain::{ConvertExact, Field, Magnitude, MpfrField, RationalField, Ring, ZeroTest};
 use crate::error::Result;
 use crate::model::{Aircraft, ConstantSet, build_model, model_charpoly};
 use crate::poly::{DensePoly, MultiPoly};
@@ -66,24 +66,31 @@ pub fn cluster_factor(
 ) -> Result<HenselLift<MpfrField>> {
     let c = cbar(prec, centre, drop_below)?;
     let f = *c.ring();
-    let f0 = DensePoly::new(
-        f,
-        c.to_univariate(0)
-            .coeffs()
-            .iter()
-            .map(|p| p.constant_term())
-            .collect(),
-    );
-    let x3 = DensePoly::monomial(f, f.one(), 3);
-    let (cofactor, _) = f0.div_rem(&x3)?;
+    let (c, factors) = cluster_split_inputs(&f, &c)?;
     hensel_lift(
         &c,
         "X",
         &PARAMS,
-        &[x3, cofactor],
+        &factors,
         order,
         &ZeroTest::rounding(&f, 1e6),
     )
+}
+
+/// The inputs of step 5 in another field: `C̄` rounded into `field` (one correct rounding
+/// per coefficient) and the initial factors `X³` and the quotient of `C̄(X, 0)` by `X³`
+/// (the remainder, the approximate factorisation's defect, is left out).
+///
+/// # Errors
+/// When a coefficient has no image in `field`.
+pub fn cluster_split_inputs<F: Field + ConvertExact>(
+    field: &F,
+    cbar: &MultiPoly<MpfrField>,
+) -> Result<(MultiPoly<F>, Vec<DensePoly<F>>)> {
+    let c = cbar.change_field(field)?;
+    let x3 = DensePoly::monomial(field.clone(), field.one(), 3);
+    let (cofactor, _) = c.univariate_at_zero(0).div_rem(&x3)?;
+    Ok((c, vec![x3, cofactor]))
 }
 
 /// The (4.13) scale `s = 1/√C6(0)` rounded to 128 bits and then taken as an **exact**

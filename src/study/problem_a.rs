@@ -218,11 +218,13 @@ pub fn cbar_in<F: LadderField>(field: &F) -> Result<MultiPoly<F>> {
     Ok(scaled.substitute_linear(0, &field.one(), &q(&printed_centre())?))
 }
 
-fn term_map<F: RealField>(p: &MultiPoly<F>) -> Result<HashMap<Vec<u32>, F::Element>> {
-    Ok(p.terms().map(|(e, c)| (e.to_vec(), c.clone())).collect())
+fn term_map<F: RealField>(p: &MultiPoly<F>) -> HashMap<Vec<u32>, F::Element> {
+    p.terms().map(|(e, c)| (e.to_vec(), c.clone())).collect()
 }
 
-fn fit(terms: &[(Vec<u32>, f64)], params: &[String], fitted_on: &str) -> Scaling {
+/// Fits the scaling of [module documentation](self) to `terms` (exponents over
+/// `[X, params…]` and log10|c|).
+pub fn fit_scaling(terms: &[(Vec<u32>, f64)], params: &[String], fitted_on: &str) -> Scaling {
     // unknowns y_1..y_l (log10 σ_i) and μ; rows [e_t, −1], rhs −L_t
     let l = params.len();
     let n = l + 1;
@@ -304,12 +306,6 @@ fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Vec<f64> {
         .collect()
 }
 
-/// Fits the scaling of [module documentation](self) to `terms` (exponents over
-/// `[X, params…]` and log10|c|).
-pub fn fit_scaling(terms: &[(Vec<u32>, f64)], params: &[String], fitted_on: &str) -> Scaling {
-    fit(terms, params, fitted_on)
-}
-
 /// Runs the study: C̄ exactly over Q, in f64 with running error estimates, and in
 /// f64-midpoint balls; every term judged by both criteria and compared with the paper's.
 ///
@@ -318,7 +314,7 @@ pub fn fit_scaling(terms: &[(Vec<u32>, f64)], params: &[String], fitted_on: &str
 pub fn problem_a() -> Result<ProblemA> {
     let exact = cbar_in(&RationalField)?;
     let tracked_field = TrackedField::new(F64Field);
-    let tracked = term_map(&cbar_in(&tracked_field)?)?;
+    let tracked = term_map(&cbar_in(&tracked_field)?);
     let balls = ball_terms()?;
     let names: Vec<String> = exact.vars().names().to_vec();
     let params: Vec<String> = names[1..].to_vec();
@@ -388,8 +384,8 @@ pub fn problem_a() -> Result<ProblemA> {
             });
         }
     }
-    let scaling_all = fit(&all_logs, &params, "all terms of C̄");
-    let scaling_kept = fit(
+    let scaling_all = fit_scaling(&all_logs, &params, "all terms of C̄");
+    let scaling_kept = fit_scaling(
         &kept_logs,
         &params,
         "the terms the paper keeps (|c| ≥ 1e-10)",

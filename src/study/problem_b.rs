@@ -838,14 +838,7 @@ fn aircraft_input() -> Result<AircraftInput> {
 
 /// `F(X, 0)` as a univariate polynomial.
 fn at_zero<F: Field>(f: &MultiPoly<F>) -> DensePoly<F> {
-    DensePoly::new(
-        f.ring().clone(),
-        f.to_univariate(0)
-            .coeffs()
-            .iter()
-            .map(|c| c.constant_term())
-            .collect(),
-    )
+    f.univariate_at_zero(0)
 }
 
 fn cdist(a: [f64; 2], b: [f64; 2]) -> f64 {

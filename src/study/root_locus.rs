@@ -2,10 +2,8 @@
 //! parameter moves along a grid and the others stay fixed.
 
 use crate::algorithms::roots::roots_exact;
-use crate::domain::RationalField;
 use crate::error::{Error, Result};
 use crate::model::{Aircraft, ConstantSet, build_model, model_charpoly, substitute_values};
-use crate::poly::DensePoly;
 use rug::Rational;
 use serde::Serialize;
 
@@ -54,13 +52,7 @@ pub fn root_locus(
                 "the root locus along {param} needs every other parameter fixed"
             )));
         }
-        let u = u.to_univariate(0);
-        let dense = DensePoly::new(
-            RationalField,
-            (0..=u.degree().unwrap_or(0))
-                .map(|k| u.coeff(k).constant_term())
-                .collect(),
-        );
+        let dense = u.univariate_at_zero(0);
         let roots = roots_exact(&dense, 10)?;
         points.push(LocusPoint {
             value: v.to_f64(),
