@@ -29,6 +29,7 @@
 //! * [`poly`] — dense univariate and sparse multivariate polynomials, truncated multivariate
 //!   power series, the text format.
 //! * [`error`] — the one error type.
+//! * [`encode`] — how values leave the engine: exact, round-trip and directed decimal spellings.
 //! * [`algorithms`] — GCDs (exact, modular, approximate), square-free decompositions,
 //!   certified roots, series roots, eigen-perturbation, the Hensel constructions.
 //! * [`matrix`] — matrices over any ring, characteristic polynomials, block structure.
@@ -50,6 +51,7 @@ pub mod algorithms;
 #[cfg(feature = "cli")]
 pub mod cli;
 pub mod domain;
+pub mod encode;
 pub mod error;
 pub mod matrix;
 pub mod model;
