@@ -14,4 +14,5 @@
 //! `nan`), which Python's `float`, `fractions.Fraction`, `decimal.Decimal` and `mpmath.mpf`
 //! all read.
 
+pub mod certified;
 pub mod number;
