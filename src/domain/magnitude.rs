@@ -239,13 +239,19 @@ impl Magnitude {
         (self * rhs).widen_down(2)
     }
 
-    /// An upper bound of `self + rhs`.
+    /// An upper bound of `self + rhs` (exact when either is zero).
     pub fn add_up(self, rhs: Magnitude) -> Magnitude {
+        if self.is_zero() || rhs.is_zero() {
+            return self + rhs;
+        }
         (self + rhs).widen_up(2)
     }
 
-    /// A lower bound of `self + rhs`.
+    /// A lower bound of `self + rhs` (exact when either is zero).
     pub fn add_down(self, rhs: Magnitude) -> Magnitude {
+        if self.is_zero() || rhs.is_zero() {
+            return self + rhs;
+        }
         (self + rhs).widen_down(2)
     }
 
