@@ -55,6 +55,7 @@ pub mod matrix;
 pub mod model;
 pub mod poly;
 pub mod prelude;
+pub mod safe_write;
 pub mod study;
 
 pub use error::{Error, Result};

@@ -1,7 +1,8 @@
 //! The command-line layer as library code (Cargo feature `cli`): each subcommand's arguments
 //! as a clap struct (`*Args`, `#[derive(clap::Args)]`) and its `*_command` function, the
 //! argument groups they share ([`args`]), input reading, and the output conventions
-//! ([`output`]). `src/main.rs` only parses, dispatches and exits.
+//! ([`output`]). The whole program is [`run`] on an argv ([`app`]); `src/main.rs` only calls
+//! it and exits.
 //!
 //! # Conventions
 //!
@@ -21,11 +22,14 @@
 //! | 0 | success (also when stdout is a pipe the reader closed early) |
 //! | 2 ([`EXIT_BAD_INPUT`]) | bad input: a command-line parse error, an invalid argument, a malformed expression or file, an input file that cannot be read, a division by zero or a value the field cannot represent (both come from the data) |
 //! | 1 ([`EXIT_FAILURE`]) | any other failure: the output cannot be written, insufficient precision, no convergence, an internal error |
+//! | 130, 143, 129 | interrupted by SIGINT (Ctrl-C), SIGTERM or SIGHUP: temporary files removed, no partial output ([`interrupt`]) |
 
+pub mod app;
 pub mod args;
 mod expand;
 mod hensel;
 mod hensel_series;
+pub mod interrupt;
 mod model;
 pub mod output;
 mod perturb;
@@ -36,6 +40,7 @@ mod sqf;
 mod study;
 
 pub use crate::domain::FieldSpec;
+pub use app::{Cli, Command, Outcome, execute, run};
 pub use args::{
     AircraftArgs, FieldArgs, OutputArgs, PolySourceArgs, PrecisionArgs, poly_or_aircraft,
 };

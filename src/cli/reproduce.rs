@@ -2,8 +2,9 @@
 //! as a report directory (with progress on stderr).
 
 use super::OutputArgs;
-use super::output::Progress;
+use super::output::{Progress, write_stderr};
 use crate::error::{Error, Result};
+use crate::safe_write::ReportDir;
 use crate::study::{reproduce, studies};
 use serde_json::{Value, json};
 use std::path::PathBuf;
@@ -11,7 +12,8 @@ use std::path::PathBuf;
 /// The command-line arguments of `reproduce`.
 #[derive(clap::Args, Clone, Debug)]
 pub struct ReproduceArgs {
-    /// Output directory (replaced atomically; only a previous report is ever replaced).
+    /// Output directory (checked before the computation; written atomically; only a previous
+    /// report is ever replaced, never a symbolic link, file or other directory).
     #[arg(long, value_name = "DIR", default_value = "out")]
     pub out: PathBuf,
     /// Smaller studies (lower orders, four rungs, a coarse root locus): for tests.
@@ -30,9 +32,14 @@ const STEPS: u64 = 9;
 /// the `plots` feature). Returns a one-line summary and `{"items", "out"}`.
 ///
 /// # Errors
-/// [`Error::InvalidInput`] when `--out` exists and is not a previous report;
-/// [`Error::Write`] when the report cannot be written; failures of the computations.
+/// [`Error::InvalidInput`] at once (before any computation) when `--out` is not an acceptable
+/// destination (see [`crate::safe_write::ReportDir::prepare`]); [`Error::Write`] when the
+/// report cannot be written; failures of the computations.
 pub fn reproduce_command(args: &ReproduceArgs) -> Result<(String, Value)> {
+    let target = ReportDir::prepare(&args.out, reproduce::MARKER)?;
+    for note in target.notes() {
+        write_stderr(&format!("hensel-lab: {note}"));
+    }
     let progress = Progress::new(STEPS);
     let items =
         reproduce::reproduce_items(&mut |step, _, title| progress.step(step as u64 - 1, title))?;
@@ -45,7 +52,7 @@ pub fn reproduce_command(args: &ReproduceArgs) -> Result<(String, Value)> {
         progress.step(3 + step as u64, title)
     })?;
     progress.finish();
-    reproduce::write_report(&args.out, &items, Some(&st)).map_err(Error::when_writing)?;
+    reproduce::write_report(&target, &items, Some(&st)).map_err(Error::when_writing)?;
     let count = |s: &str| items.iter().filter(|i| i.status == s).count();
     let plots = if cfg!(feature = "plots") {
         ""

@@ -9,6 +9,7 @@ use crate::matrix::Matrix;
 use crate::model::{Aircraft, ConstantSet, build_model, model_charpoly};
 use crate::poly::substitute_values;
 use crate::poly::{DensePoly, MultiPoly, MultiPolyRing};
+use crate::safe_write::OutputFile;
 use crate::study::cancellation::paper_stages;
 use crate::study::ladder::{Rung, Stage, run_ladder};
 use rug::Rational;
@@ -137,7 +138,8 @@ pub struct CancellationArgs {
     /// Write one CSV row per rung and coefficient to this file (atomically).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// Replace an existing --csv file.
+    /// Replace an existing --csv file (only a regular file: never a symbolic link, device,
+    /// FIFO or directory).
     #[arg(long)]
     pub force: bool,
     /// `--json` (the whole ladder).
@@ -392,51 +394,35 @@ pub fn build_stage(args: &CancellationInput) -> Result<(Stage, String)> {
     })
 }
 
-/// Writes `text` to `path` atomically (a sibling temporary file renamed over it); an
-/// existing file is replaced only with `force`.
-///
-/// # Errors
-/// [`Error::InvalidInput`] when the file exists and `force` is false; [`Error::Write`].
-pub fn write_atomically(path: &Path, text: &str, force: bool) -> Result<()> {
-    if path.exists() && !force {
-        return Err(Error::invalid(format!(
-            "{} exists; pass --force to replace it",
-            path.display()
-        )));
-    }
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_else(|| "out.csv".into());
-    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
-    let io = |p: &Path| {
-        let p = p.to_path_buf();
-        move |source| Error::Write { path: p, source }
-    };
-    std::fs::write(&tmp, text).map_err(io(&tmp))?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        Error::Write {
-            path: path.to_path_buf(),
-            source: e,
-        }
-    })
-}
-
 /// `study cancellation`: the precision ladder of one stage; text = the summary table,
 /// JSON = the whole ladder (every coefficient of every rung).
 ///
 /// # Errors
 /// Bad arguments; a stage that fails on every reference rung.
 pub fn cancellation_report(args: &CancellationInput) -> Result<(String, Value)> {
+    let csv = prepare_csv(args.csv.as_deref(), args.force)?;
     let (stage, description) = build_stage(args)?;
     let ladder = run_ladder(&stage, &description, &args.rungs)?;
     let mut text = ladder.to_markdown();
-    if let Some(path) = &args.csv {
-        write_atomically(path, &ladder.to_csv(), args.force)?;
+    if let Some((path, target)) = args.csv.as_ref().zip(csv) {
+        target.write(ladder.to_csv().as_bytes())?;
         text += &format!("\nper-coefficient CSV written to {}\n", path.display());
     }
     Ok((text, to_json(&ladder)?))
+}
+
+/// Checks the `--csv` destination before the computation (see
+/// [`crate::safe_write::OutputFile::prepare`]) and reports on stderr the stale temporaries it
+/// removed.
+fn prepare_csv(path: Option<&Path>, force: bool) -> Result<Option<OutputFile>> {
+    let Some(path) = path else {
+        return Ok(None);
+    };
+    let target = OutputFile::prepare(path, force)?;
+    for note in target.notes() {
+        super::output::write_stderr(&format!("hensel-lab: {note}"));
+    }
+    Ok(Some(target))
 }
 
 /// A report as JSON (our types always serialise: a failure is a bug).

@@ -16,7 +16,7 @@ use crate::model::{
 use crate::poly::{DensePoly, MultiPoly, parse_exact};
 use crate::poly::{parse_assignments, substitute_values};
 use serde::Serialize;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// One reproduced number.
 #[derive(Clone, Debug, Serialize)]
@@ -504,51 +504,20 @@ pub fn render_markdown(items: &[Item]) -> String {
     s
 }
 
-/// Writes `report.md` and `report.json` into `dir` atomically: everything is written into a
-/// fresh sibling directory, which then replaces `dir`. An existing `dir` is replaced only if it
-/// holds a previous hensel-lab report (the marker file `.hensel-lab-report`), so nothing else
-/// is ever overwritten.
+/// Writes `report.md` and `report.json` (and, with `studies`, the ladders and plots) as the
+/// report directory `target`, atomically (see [`crate::safe_write::ReportDir::write`]): an
+/// existing destination is replaced only if it holds a previous report (the marker file
+/// [`MARKER`]), so nothing else is ever overwritten.
 ///
 /// # Errors
-/// [`Error::InvalidInput`] when `dir` exists and is not a previous report; [`Error::Io`].
-pub fn write_report(dir: &Path, items: &[Item], studies: Option<&Studies>) -> Result<()> {
-    let io = |path: &Path| {
-        let path = path.to_path_buf();
-        move |source| Error::Io { path, source }
-    };
-    if dir.exists() && !dir.join(MARKER).exists() {
-        return Err(Error::invalid(format!(
-            "{} exists and is not a hensel-lab report directory; choose another --out or remove it",
-            dir.display()
-        )));
-    }
-    let parent = dir
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent).map_err(io(parent))?;
-    let name = dir
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_else(|| "out".into());
-    let tmp: PathBuf = parent.join(format!(".{name}.tmp-{}", std::process::id()));
-    if tmp.exists() {
-        std::fs::remove_dir_all(&tmp).map_err(io(&tmp))?;
-    }
-    std::fs::create_dir(&tmp).map_err(io(&tmp))?;
-    if let Err(e) = fill_report(&tmp, items, studies) {
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(e);
-    }
-    if dir.exists() {
-        let old = parent.join(format!(".{name}.old-{}", std::process::id()));
-        std::fs::rename(dir, &old).map_err(io(dir))?;
-        std::fs::rename(&tmp, dir).map_err(io(dir))?;
-        std::fs::remove_dir_all(&old).map_err(io(&old))?;
-    } else {
-        std::fs::rename(&tmp, dir).map_err(io(dir))?;
-    }
-    Ok(())
+/// [`Error::InvalidInput`] when the destination changed into something that is not a previous
+/// report; [`Error::Io`] / [`Error::Write`] naming the file that could not be written.
+pub fn write_report(
+    target: &crate::safe_write::ReportDir,
+    items: &[Item],
+    studies: Option<&Studies>,
+) -> Result<()> {
+    target.write(|tmp| fill_report(tmp, items, studies))
 }
 
 /// Writes the report's files into the (fresh, temporary) directory `tmp`.
@@ -591,13 +560,14 @@ fn fill_report(tmp: &Path, items: &[Item], studies: Option<&Studies>) -> Result<
             serde_json::json!([])
         };
     }
-    std::fs::write(tmp.join("report.md"), md).map_err(io(tmp))?;
+    let md_path = tmp.join("report.md");
+    std::fs::write(&md_path, md).map_err(io(&md_path))?;
+    let json_path = tmp.join("report.json");
     std::fs::write(
-        tmp.join("report.json"),
+        &json_path,
         serde_json::to_string_pretty(&json).unwrap_or_default(),
     )
-    .map_err(io(tmp))?;
-    std::fs::write(tmp.join(MARKER), "hensel-lab report directory\n").map_err(io(tmp))?;
+    .map_err(io(&json_path))?;
     Ok(())
 }
 

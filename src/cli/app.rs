@@ -1,0 +1,147 @@
+//! The whole command line as one library call: [`run`] parses an argv, runs the command,
+//! prints and returns the exit code (what `src/main.rs` does); [`execute`] does the same
+//! without printing, for tests and the fuzzing harness that drive the command line
+//! in-process.
+
+use super::OutputArgs;
+use super::output::{emit, emit_parse_error};
+use clap::{Parser, Subcommand};
+
+/// Exact and arbitrary-precision computer algebra at singular points.
+#[derive(Parser, Debug)]
+#[command(name = "hensel-lab", version, about, long_about = None)]
+pub struct Cli {
+    /// The subcommand.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Expand an expression into its canonical polynomial (exactly over Q, then rounded once
+    /// per coefficient into the chosen field; default q, any field).
+    Expand(super::ExpandArgs),
+    /// Show the aircraft model: constants (used, printed, derived) and the entries of A and b.
+    Model(super::ModelArgs),
+    /// Taylor series root of F(X, u) at a simple root of F(X, u0), with convergence
+    /// diagnostics (degree norms, radius estimates, nearest root collisions, a verdict).
+    /// Fields: q (rational root), f64, mpfr:BITS, ball:BITS, ball-f64; default mpfr:256.
+    Series(super::SeriesArgs),
+    /// The main job: recompute every number the paper prints and write report.md and
+    /// report.json (paper, ours, status, explanation) into DIR.
+    Reproduce(super::ReproduceArgs),
+    /// Studies: the precision ladder of a pipeline stage on any input, problem A.
+    Study {
+        /// The study.
+        #[command(subcommand)]
+        command: super::StudyCommand,
+    },
+    /// Multivariate Hensel construction: lift F(X, 0) = G1···Gr (given, or a cluster split
+    /// X^m · cofactor) to F ≡ G1(k)···Gr(k) modulo the parameters' degree k + 1.
+    /// Fields: q, f64, mpfr:BITS, ball:BITS, ball-f64; default mpfr:256.
+    Hensel(super::HenselArgs),
+    /// Hensel series of the roots of F(X, u) at a singular point (the extended Hensel
+    /// construction): F(X, 0) = X^n, or X^n as the lowest part of F(X, 0) (that cluster
+    /// factor is split off first). Fields: q, f64, mpfr:BITS, complex-f64,
+    /// complex-mpfr:BITS, ball:BITS, ball-f64; default mpfr:256.
+    HenselSeries(super::HenselSeriesArgs),
+    /// Eigenvalue (and eigenvector) perturbation series of the aircraft matrix in the
+    /// parameters left free by --at, by the corrected recurrence (4.12); --prec default 256.
+    Perturb(super::PerturbArgs),
+    /// Square-free decomposition: exact (Yun over Q), or with --approx the approximate
+    /// multiplicity structures (tolerance ladder) with the paper's remainder tolerance and a
+    /// backward error each. Fields (--approx): q (default), f64, mpfr:BITS, ball:BITS,
+    /// ball-f64.
+    Sqf(super::SqfArgs),
+    /// Greatest common divisor: exact over Q, or approximate with --tol. Fields (--tol): q
+    /// (default), f64, mpfr:BITS, ball:BITS, ball-f64.
+    Gcd(super::GcdArgs),
+    /// Certified roots of a univariate polynomial: a disc for every root (or cluster) that
+    /// provably contains it, with the number of correct digits. Fields: f64, mpfr:BITS
+    /// (fixed precision); default: the precision grows until --digits are certified.
+    Roots(super::RootsArgs),
+    /// Characteristic polynomial: of the aircraft, C = det(X*I - A)/X with its block factors,
+    /// or of any polynomial matrix given in a file, det(x*I - A).
+    Charpoly(super::CharpolyArgs),
+}
+
+/// Runs the command; returns its result and where it prints.
+fn dispatch(
+    command: &Command,
+) -> (
+    crate::Result<(String, serde_json::Value)>,
+    super::OutputArgs,
+) {
+    match command {
+        Command::Expand(a) => (super::expand_command(a), a.output),
+        Command::Model(a) => (super::model_command(a), a.output),
+        Command::Series(a) => (super::series_command(a), a.output),
+        Command::Reproduce(a) => (super::reproduce_command(a), a.output),
+        Command::Study { command } => (super::study_command(command), command.output()),
+        Command::Hensel(a) => (super::hensel_command(a), a.output),
+        Command::HenselSeries(a) => (super::hensel_series_command(a), a.output),
+        Command::Perturb(a) => (super::perturb_command(a), a.output),
+        Command::Sqf(a) => (super::sqf_command(a), a.output),
+        Command::Gcd(a) => (super::gcd_command(a), a.output),
+        Command::Roots(a) => (super::roots_command(a), a.output),
+        Command::Charpoly(a) => (super::charpoly_command(a), a.output),
+    }
+}
+
+/// What one command-line invocation produced, before printing.
+#[derive(Debug)]
+pub enum Outcome {
+    /// The arguments parsed and the command ran: its result and the output options.
+    Ran {
+        /// The text and JSON of the result, or the error.
+        result: crate::Result<(String, serde_json::Value)>,
+        /// `--json` or not.
+        output: OutputArgs,
+    },
+    /// The arguments did not parse (or asked for `--help` / `--version`).
+    Usage(clap::Error),
+}
+
+impl Outcome {
+    /// The exit code this outcome gives when printing succeeds: 0, or the code of the error
+    /// (see [`super::exit_code`]); 2 for a usage error, 0 for `--help` / `--version`.
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            Outcome::Ran { result: Ok(_), .. } => 0,
+            Outcome::Ran { result: Err(e), .. } => super::exit_code(e),
+            Outcome::Usage(e) if e.use_stderr() => super::EXIT_BAD_INPUT,
+            Outcome::Usage(_) => 0,
+        }
+    }
+}
+
+/// Parses `argv` (the first item is the program name) and runs the command, printing
+/// nothing (progress and notes of long commands still go to stderr).
+pub fn execute<I, T>(argv: I) -> Outcome
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    match Cli::try_parse_from(argv) {
+        Ok(args) => {
+            let (result, output) = dispatch(&args.command);
+            Outcome::Ran { result, output }
+        }
+        Err(e) => Outcome::Usage(e),
+    }
+}
+
+/// The program: installs the interruption handler ([`super::interrupt::install`]), parses
+/// `argv`, runs the command, prints its result or error and returns the exit code.
+pub fn run<I, T>(argv: I) -> i32
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    super::interrupt::install();
+    match execute(argv) {
+        Outcome::Ran { result, output } => emit(result, output),
+        Outcome::Usage(e) => emit_parse_error(&e),
+    }
+}
