@@ -129,7 +129,10 @@ pub fn roots_command(args: &RootsArgs) -> Result<(String, Value)> {
         .iter()
         .map(|r| {
             let digits = r.certified_digits.clamp(0.0, 1e6);
-            let shown = (digits.ceil() as usize + 3).clamp(17, (set.precision_bits as f64 * std::f64::consts::LOG10_2) as usize + 2);
+            // at least 17 digits even when the precision is below f64's (mpfr:2: the
+            // upper bound alone would be 2, and clamp(17, 2) panics)
+            let most = ((set.precision_bits as f64 * std::f64::consts::LOG10_2) as usize + 2).max(17);
+            let shown = (digits.ceil() as usize + 3).clamp(17, most);
             json!({
                 "re": r.re.to_string_radix(10, Some(shown)),
                 "im": r.im.to_string_radix(10, Some(shown)),
