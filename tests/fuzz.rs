@@ -7,7 +7,8 @@
 //!
 //! Short by default (a few seconds). `HENSEL_FUZZ_CASES=N` runs N cases in all (the long run
 //! of docs/reliability.md: `HENSEL_FUZZ_CASES=1000000 cargo test --test fuzz -- --nocapture`),
-//! `HENSEL_FUZZ_SEED=S` changes the random stream. The figures are printed at the end.
+//! `HENSEL_FUZZ_SEED=S` changes the random stream, `HENSEL_FUZZ_VERBOSE=1` prints every
+//! command-line case with its exit code and error. The figures are printed at the end.
 //!
 //! Inputs of the command-line target are bounded (at most 64 characters per argument,
 //! exponents and orders of one digit) so that a case measures robustness, not the cost of a
@@ -328,7 +329,28 @@ const COMMANDS: &[&[&str]] = &[
     &[
         "series", "E", "--params", "u", "--root", "N", "--order", "N",
     ],
-    &["hensel", "E", "--params", "u", "--order", "N"],
+    &[
+        "hensel",
+        "E",
+        "--params",
+        "u",
+        "--factors",
+        "X;X + 1",
+        "--order",
+        "N",
+    ],
+    &[
+        "hensel",
+        "E",
+        "--params",
+        "u",
+        "--split-at",
+        "0",
+        "--multiplicity",
+        "N",
+        "--order",
+        "N",
+    ],
     &[
         "hensel",
         "E",
@@ -429,7 +451,15 @@ fn cli_argv(rng: &mut Rng) -> Vec<String> {
         let value = match *slot {
             "E" => {
                 if rng.chance(50) {
-                    expression(rng, 3, &["X", "x", "u", "a", "b"])
+                    // the variables the command expects, so that many cases get past the
+                    // checks into the computation
+                    let vars: &[&str] = match template[0] {
+                        "gcd" | "sqf" | "roots" => &["x"],
+                        "series" | "hensel" | "hensel-series" => &["X", "u"],
+                        "study" => &["X"],
+                        _ => &["X", "x", "u", "a", "b"],
+                    };
+                    expression(rng, 3, vars)
                 } else {
                     mutate_seed(rng, EXPRESSIONS)
                 }
@@ -438,6 +468,13 @@ fn cli_argv(rng: &mut Rng) -> Vec<String> {
             "A" => maybe_mutate(rng, ASSIGNMENTS),
             "N" => format!("{}", rng.below(9)),
             literal => literal.to_string(),
+        };
+        // an expression that starts with '-' would be taken for a flag: a leading space
+        // keeps it a value (most of the time; the rest test clap's handling)
+        let value = if *slot == "E" && value.starts_with('-') && rng.chance(90) {
+            format!(" {value}")
+        } else {
+            value
         };
         argv.push(if *slot == "E" || rng.chance(90) {
             bounded(value)
@@ -563,7 +600,18 @@ fn make_case(target: usize, rng: &mut Rng) -> (String, Case) {
             (
                 format!("command line {argv:?}"),
                 Box::new(move || {
-                    let code = hensel_lab::cli::execute(&argv).exit_code();
+                    let outcome = hensel_lab::cli::execute(&argv);
+                    let code = outcome.exit_code();
+                    if std::env::var_os("HENSEL_FUZZ_VERBOSE").is_some() {
+                        let why = match &outcome {
+                            hensel_lab::cli::Outcome::Ran { result: Err(e), .. } => e.to_string(),
+                            hensel_lab::cli::Outcome::Usage(e) => {
+                                e.to_string().lines().next().unwrap_or("").to_string()
+                            }
+                            _ => String::new(),
+                        };
+                        println!("fuzz: {code} {argv:?} {why}");
+                    }
                     if let Some(n) = usize::try_from(code).ok().and_then(|c| EXIT_CODES.get(c)) {
                         n.fetch_add(1, Ordering::Relaxed);
                     }
