@@ -152,9 +152,18 @@ fn remove_any(path: &Path) -> std::io::Result<()> {
     }
 }
 
-/// The registered temporaries of this process (for tests and diagnostics).
+/// Forgets registered temporaries that no longer exist (one removed by [`Temporary`]'s
+/// `drop` during a panic, which cannot take the lock its own writer holds).
+fn prune(registry: &mut Vec<PathBuf>) {
+    registry.retain(|p| fs::symlink_metadata(p).is_ok());
+}
+
+/// The registered temporaries of this process that exist now (for tests and diagnostics):
+/// empty whenever no write is in progress.
 pub fn registered_temporaries() -> Vec<PathBuf> {
-    lock().clone()
+    let mut registry = lock();
+    prune(&mut registry);
+    registry.clone()
 }
 
 /// Removes every registered temporary, writes `message` (if any) and the count to stderr,
@@ -219,8 +228,8 @@ impl Temporary {
 }
 
 impl Drop for Temporary {
-    /// On a panic unwinding through a writer: remove the temporary (the registry entry is
-    /// removed by the next cleanup or stays harmlessly pointing at nothing).
+    /// On a panic unwinding through a writer: remove the temporary (its registry entry is
+    /// pruned by the next write: the writer's own lock is still held here).
     fn drop(&mut self) {
         if self.armed {
             let _ = remove_any(&self.path);
@@ -452,6 +461,7 @@ impl OutputFile {
     /// removed in every case.
     pub fn write(&self, bytes: &[u8]) -> Result<()> {
         let mut registry = lock();
+        prune(&mut registry);
         let kind = check_file_kind(&self.path, self.force)?;
         let tmp_path = self.parent.join(temporary_name(&self.name, TMP_TAG));
         let mut file = OpenOptions::new()
@@ -599,6 +609,7 @@ impl ReportDir {
     /// replacement cannot be moved in.
     pub fn write(&self, fill: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
         let mut registry = lock();
+        prune(&mut registry);
         let existing = check_dir_kind(&self.path, self.marker)?;
         let tmp_path = self.parent.join(temporary_name(&self.name, TMP_TAG));
         fs::create_dir(&tmp_path).map_err(write_error(&tmp_path))?;

@@ -413,7 +413,8 @@ fn small_exponents(s: String) -> String {
             if after_caret && digits > 2 {
                 continue;
             }
-        } else {
+        } else if !(after_caret && c.is_whitespace()) {
+            // `x^ 110200`: blanks between the caret and the digits keep it an exponent
             after_caret = c == '^';
             digits = 0;
         }
@@ -435,7 +436,8 @@ fn bounded(mut s: String) -> String {
             if after_caret && digits > 1 {
                 continue;
             }
-        } else {
+        } else if !(after_caret && c.is_whitespace()) {
+            // `x^ 110200`: blanks between the caret and the digits keep it an exponent
             after_caret = c == '^';
             digits = 0;
         }

@@ -383,3 +383,29 @@ fn an_interrupted_reproduce_leaves_nothing() {
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }
+
+#[test]
+fn a_panic_while_writing_a_report_leaves_no_temporary() {
+    let dir = scratch("panic");
+    let out = dir.join("out");
+    let target = ReportDir::prepare(&out, MARKER).unwrap();
+    let unwound = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        target.write(|tmp| {
+            std::fs::write(tmp.join("report.md"), "partial").unwrap();
+            panic!("a bug in the report writer (simulated)");
+        })
+    }));
+    assert!(unwound.is_err());
+    assert!(listing(&dir).is_empty(), "{:?}", listing(&dir));
+    // the writer is usable afterwards (the lock is not left poisoned for good)
+    ReportDir::prepare(&out, MARKER)
+        .unwrap()
+        .write(|tmp| {
+            std::fs::write(tmp.join("report.md"), "whole").unwrap();
+            Ok(())
+        })
+        .unwrap();
+    assert_eq!(listing(&out), [MARKER, "report.md"]);
+    assert!(hensel_lab::safe_write::registered_temporaries().is_empty());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
