@@ -267,7 +267,7 @@ fn silent_input_damage_is_refused() {
                 "--drop-below",
                 "nan",
             ],
-            "finite number >= 0",
+            "NaN and infinities are refused",
         ),
         (
             vec![
@@ -277,7 +277,7 @@ fn silent_input_damage_is_refused() {
                 "u",
                 "--drop-below=-1",
             ],
-            "finite number >= 0",
+            "must be a number >= 0",
         ),
         (
             vec!["roots", "1e-400*x^2 - 1", "--f64"],

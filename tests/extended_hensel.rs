@@ -423,6 +423,6 @@ fn cli_errors() {
         assert_eq!(cli::exit_code(&e), cli::EXIT_BAD_INPUT, "{text}: {e}");
     }
     let mut a = cli_args("X^2 - a", &["a"], 2);
-    a.drop_below = Some(f64::NAN);
+    a.drop_below = Some(rug::Rational::from(-1));
     assert!(hensel_series_cli::hensel_series_report(&a).is_err());
 }

@@ -9,10 +9,11 @@
 //!   `--constants paper|derived`.
 
 use super::read_input;
-use crate::domain::{FieldSpec, MpfrField, RationalField};
+use crate::domain::{FieldSpec, MpfrField, RationalField, parse_rational};
 use crate::error::{Error, Result};
 use crate::model::{Aircraft, ConstantSet, build_model, model_charpoly};
 use crate::poly::MultiPoly;
+use rug::Rational;
 use std::path::{Path, PathBuf};
 
 /// `--json`.
@@ -164,19 +165,24 @@ fn parse_field(s: &str) -> std::result::Result<FieldSpec, String> {
     s.parse().map_err(|e: Error| e.to_string())
 }
 
-/// The clap parser of a coefficient threshold (`--drop-below T`): a finite number ≥ 0.
-/// NaN, infinities and negative numbers are refused (a NaN threshold would drop nothing and
-/// an infinite one everything, both silently).
+/// The clap parser of a coefficient threshold (`--drop-below T`): an exact number ≥ 0 in the
+/// grammar of [`crate::domain::parse_rational`] (`1e-10`, `1/1000`, `1e-400`: no f64 on the
+/// way, so a threshold below the f64 range is kept). NaN, infinities and negative numbers
+/// are refused (a NaN threshold would drop nothing and an infinite one everything, both
+/// silently). clap names the option in the message.
+///
+/// ```
+/// use hensel_lab::cli::args::parse_threshold;
+/// assert_eq!(parse_threshold("1/1000").unwrap(), rug::Rational::from((1, 1000)));
+/// assert!(parse_threshold("nan").is_err() && parse_threshold("-1").is_err());
+/// ```
 ///
 /// # Errors
-/// The text is not a number, or not a finite non-negative one.
-pub fn parse_threshold(s: &str) -> std::result::Result<f64, String> {
-    let t: f64 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("'{s}' is not a number"))?;
-    if !t.is_finite() || t < 0.0 {
-        return Err(format!("'{s}': the threshold must be a finite number >= 0"));
+/// The text is not a number, or a negative one.
+pub fn parse_threshold(s: &str) -> std::result::Result<Rational, String> {
+    let t = parse_rational(s).map_err(|m| format!("'{s}' is not a number: {m}"))?;
+    if t < 0 {
+        return Err(format!("'{s}': the threshold must be a number >= 0"));
     }
     Ok(t)
 }

@@ -11,7 +11,7 @@ use crate::domain::{
 };
 use crate::error::{Error, Result};
 use crate::poly::substitute_values;
-use crate::poly::{DensePoly, MultiPoly, ParseOptions, Vars, parse_exact, parse_with};
+use crate::poly::{DensePoly, MultiPoly, ParseOptions, Vars, parse_with};
 use rug::Rational;
 use serde_json::{Value, json};
 
@@ -52,7 +52,7 @@ pub struct HenselArgs {
     #[arg(long, value_name = "NAME=VALUE,...")]
     pub shift: Option<String>,
     /// Scale X: X -> X/S and multiply by S^n (the (4.13) convention, new X = S*old X).
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub scale: Option<String>,
     /// The initial factors of F(X, 0), separated by ';'.
     #[arg(long, conflicts_with_all = ["split_at", "multiplicity"])]
@@ -69,8 +69,8 @@ pub struct HenselArgs {
     #[arg(long, value_name = "M")]
     pub multiplicity: Option<usize>,
     /// Drop terms with |coefficient| below T after the shifts (the paper uses 1e-10).
-    #[arg(long, value_name = "T", value_parser = super::args::parse_threshold)]
-    pub drop_below: Option<f64>,
+    #[arg(long, value_name = "T", value_parser = super::args::parse_threshold, allow_hyphen_values = true)]
+    pub drop_below: Option<Rational>,
     /// The order k.
     #[arg(long, default_value_t = 4)]
     pub order: u32,
@@ -117,14 +117,14 @@ pub fn hensel_command(args: &HenselArgs) -> Result<(String, Value)> {
         poly,
         var: args.var.clone(),
         params: args.params.clone(),
-        shift: assignments(args.shift.as_deref())?,
+        shift: assignments(args.shift.as_deref(), "--shift")?,
         scale: args
             .scale
             .as_deref()
             .map(|s| parse_number(s, "--scale"))
             .transpose()?,
         factors,
-        drop_below: args.drop_below,
+        drop_below: args.drop_below.clone(),
         order: args.order,
         joint_truncation: args.joint,
         field: args.field.field_or(FieldSpec::Mpfr(256)),
@@ -147,7 +147,7 @@ pub struct HenselInput {
     /// Initial factors.
     pub factors: InitialFactors,
     /// Terms with |coefficient| below this are dropped after the shifts (the paper: 1e-10).
-    pub drop_below: Option<f64>,
+    pub drop_below: Option<Rational>,
     /// Order k (total degree in u).
     pub order: u32,
     /// Keep the first factor only modulo (X, u)^(k+1).
@@ -184,8 +184,8 @@ fn lift_in<F: ConvertExact>(field: &F, args: &HenselInput) -> Result<(HenselLift
             multiplicity,
         } => {
             f = f.substitute_linear(xi, &field.one(), &field.from_rational(centre));
-            if let Some(t) = args.drop_below {
-                f = f.trim(&ZeroTest::absolute(Magnitude::from_f64(t)));
+            if let Some(t) = &args.drop_below {
+                f = f.trim(&ZeroTest::absolute(Magnitude::from_rational(t)));
             }
             let g = f.with_vars(&vars)?;
             let f0 = g.univariate_at_zero(0);
@@ -207,8 +207,8 @@ fn lift_in<F: ConvertExact>(field: &F, args: &HenselInput) -> Result<(HenselLift
             vec![xm, q]
         }
         InitialFactors::Given(texts) => {
-            if let Some(t) = args.drop_below {
-                f = f.trim(&ZeroTest::absolute(Magnitude::from_f64(t)));
+            if let Some(t) = &args.drop_below {
+                f = f.trim(&ZeroTest::absolute(Magnitude::from_rational(t)));
             }
             let opts = ParseOptions {
                 vars: Some(Vars::new([args.var.as_str()])?),
@@ -312,16 +312,11 @@ pub fn split_factor_list(text: &str) -> Vec<String> {
         .collect()
 }
 
-/// Parses an exact number (`7.4044e-6`, `1/230`).
+/// Parses an exact number (`7.4044e-6`, `1/230`) given to the option `what`: the grammar of
+/// [`crate::domain::parse_rational`].
 ///
 /// # Errors
-/// When the text is not a constant.
+/// [`Error::InvalidInput`] naming `what` and the text when it is not a number.
 pub fn parse_number(text: &str, what: &str) -> Result<Rational> {
-    let p = parse_exact(text).map_err(|e| Error::invalid(format!("{what}: {e}")))?;
-    if !p.is_constant() {
-        return Err(Error::invalid(format!(
-            "{what} must be a number, not '{text}'"
-        )));
-    }
-    Ok(p.constant_term())
+    crate::domain::read_rational(text, what)
 }

@@ -39,8 +39,8 @@ pub struct HenselSeriesArgs {
     #[arg(long, default_value_t = 4)]
     pub order: usize,
     /// Drop terms with |coefficient| below T first.
-    #[arg(long, value_name = "T", value_parser = super::args::parse_threshold)]
-    pub drop_below: Option<f64>,
+    #[arg(long, value_name = "T", value_parser = super::args::parse_threshold, allow_hyphen_values = true)]
+    pub drop_below: Option<rug::Rational>,
     /// `--field` / `--prec`.
     #[command(flatten)]
     pub field: FieldArgs,
@@ -60,7 +60,7 @@ pub fn hensel_series_command(args: &HenselSeriesArgs) -> Result<(String, Value)>
         var: args.var.clone(),
         params: args.params.clone(),
         order: args.order,
-        drop_below: args.drop_below,
+        drop_below: args.drop_below.clone(),
         field: args.field.field_or(FieldSpec::Mpfr(256)),
     })
 }
@@ -78,7 +78,7 @@ pub struct HenselSeriesInput {
     pub order: usize,
     /// Drop every term of the input (and of a split-off cluster factor) whose coefficient
     /// has absolute value below this (the paper's 1e-10 of Example 1).
-    pub drop_below: Option<f64>,
+    pub drop_below: Option<rug::Rational>,
     /// The field: default `mpfr:256` (`q`, `f64`, `mpfr:BITS`, complex versions).
     pub field: FieldSpec,
 }
@@ -113,8 +113,8 @@ pub fn hensel_series_report(args: &HenselSeriesInput) -> Result<(String, Value)>
     if args.params.is_empty() {
         return Err(Error::invalid("give the parameters with --params"));
     }
-    if let Some(t) = args.drop_below
-        && !(t.is_finite() && t >= 0.0)
+    if let Some(t) = &args.drop_below
+        && *t < 0
     {
         return Err(Error::invalid("--drop-below must be a non-negative number"));
     }
@@ -169,8 +169,8 @@ fn run<F: SquareRoots + ConvertExact>(
         ))
     })?;
     let mut fk = f.change_field(field)?;
-    let drop = |p: &MultiPoly<F>| match args.drop_below {
-        Some(t) => p.trim(&ZeroTest::absolute(Magnitude::from_f64(t))),
+    let drop = |p: &MultiPoly<F>| match &args.drop_below {
+        Some(t) => p.trim(&ZeroTest::absolute(Magnitude::from_rational(t))),
         None => p.clone(),
     };
     fk = drop(&fk);

@@ -10,7 +10,7 @@ use crate::model::{
     Aircraft, CONSTANT_NAMES, ControlModel, ModelCharpoly, build_model, model_charpoly,
 };
 use crate::poly::MultiPoly;
-use crate::poly::{parse_assignments, substitute_values};
+use crate::poly::substitute_values;
 use serde_json::{Value, json};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -176,12 +176,7 @@ pub struct CharpolyArgs {
 /// # Errors
 /// Bad files (with positions), unknown variables in `--at`.
 pub fn charpoly_command(args: &CharpolyArgs) -> Result<(String, Value)> {
-    let at = args
-        .at
-        .as_deref()
-        .map(parse_assignments)
-        .transpose()?
-        .unwrap_or_default();
+    let at = super::series::assignments(args.at.as_deref(), "--at")?;
     let apply = |p: &MultiPoly<RationalField>| substitute_values(p, &at);
     let (definition, poly, blocks): (String, MultiPoly<RationalField>, Vec<Block>) =
         if let Some(path) = args.matrix.as_deref() {

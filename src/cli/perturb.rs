@@ -13,8 +13,8 @@ use crate::matrix::Matrix;
 use crate::matrix::charpoly::charpoly_berkowitz;
 use crate::model::build_model;
 use crate::model::control::PARAMETERS;
+use crate::poly::substitute_values;
 use crate::poly::{MultiPoly, MultiPolyRing, display_monomial};
-use crate::poly::{parse_assignments, substitute_values};
 use serde_json::{Value, json};
 
 /// The command-line arguments of `perturb` (working precision `--prec`, default 256 bits;
@@ -98,7 +98,7 @@ pub fn perturb_command(args: &PerturbArgs) -> Result<(String, Value)> {
     let prec = args.precision.prec.unwrap_or(DEFAULT_PREC);
     let aircraft = args.aircraft.load()?;
     let model = build_model(&aircraft, args.aircraft.constant_set(), false)?;
-    let at = parse_assignments(&args.at)?;
+    let at = super::series::assignments(Some(&args.at), "--at")?;
     for (n, _) in &at {
         if !PARAMETERS.contains(&n.as_str()) {
             return Err(Error::invalid(format!(

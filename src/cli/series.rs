@@ -9,11 +9,11 @@ use crate::algorithms::series_roots::{
     taylor_root_newton,
 };
 use crate::domain::{
-    BallF64Field, BallMpfrField, ComplexF64Field, ComplexField, ComplexMpfrField, ConvertExact,
-    F64Field, Magnitude, MpfrField, NumericRing, RationalField, RealField, Ring,
+    BallF64Field, BallMpfrField, ComplexF64Field, ComplexMpfrField, ConvertExact, F64Field,
+    Magnitude, MpfrField, NumericRing, RationalField, read_gaussian, read_rational,
 };
 use crate::error::{Error, Result};
-use crate::poly::{DensePoly, MultiPoly, ParseOptions, display_monomial, parse_with};
+use crate::poly::{DensePoly, MultiPoly, display_monomial};
 use crate::poly::{parse_assignments, substitute_values};
 use rug::{Float, Rational};
 use serde_json::{Value, json};
@@ -76,14 +76,15 @@ pub fn series_command(args: &SeriesArgs) -> Result<(String, Value)> {
     let poly = substitute_values(&poly, &at)?;
     let point = values_in_order(
         &args.params,
-        &assignments(args.point.as_deref())?,
+        &assignments(args.point.as_deref(), "--point")?,
         "--point",
     )?;
     let verdict_at = args
         .verdict_at
         .as_deref()
         .map(|t| {
-            parse_assignments(t).and_then(|v| values_in_order(&args.params, &v, "--verdict-at"))
+            assignments(Some(t), "--verdict-at")
+                .and_then(|v| values_in_order(&args.params, &v, "--verdict-at"))
         })
         .transpose()?;
     let directions = args
@@ -106,9 +107,16 @@ pub fn series_command(args: &SeriesArgs) -> Result<(String, Value)> {
     })
 }
 
-/// `name=value,...` (or nothing: no values).
-pub(super) fn assignments(text: Option<&str>) -> Result<Vec<(String, Rational)>> {
-    Ok(text.map(parse_assignments).transpose()?.unwrap_or_default())
+/// `name=value,...` given to the option `flag` (or nothing: no values); an error names the
+/// option.
+pub(super) fn assignments(text: Option<&str>, flag: &str) -> Result<Vec<(String, Rational)>> {
+    let Some(text) = text else {
+        return Ok(Vec::new());
+    };
+    parse_assignments(text).map_err(|e| match e {
+        Error::InvalidInput(m) => Error::invalid(format!("{flag}: {m}")),
+        other => other,
+    })
 }
 
 /// The `--at` values: as [`assignments`], refusing a name that is also the main variable or
@@ -121,7 +129,7 @@ pub(super) fn fixed_values(
     var: &str,
     params: &[String],
 ) -> Result<Vec<(String, Rational)>> {
-    let at = assignments(text)?;
+    let at = assignments(text, "--at")?;
     if let Some((n, _)) = at.iter().find(|(n, _)| n == var || params.contains(n)) {
         let role = if n == var {
             "the main variable (--var)"
@@ -172,15 +180,7 @@ pub fn parse_directions(text: &str, n: usize) -> Result<Vec<Vec<Rational>>> {
         .map(|d| {
             let v = d
                 .split(',')
-                .map(|c| {
-                    let p = crate::poly::parse_exact(c.trim())?;
-                    if !p.is_constant() {
-                        return Err(Error::invalid(format!(
-                            "--directions: '{c}' is not a number"
-                        )));
-                    }
-                    Ok(p.constant_term())
-                })
+                .map(|c| read_rational(c.trim(), "--directions"))
                 .collect::<Result<Vec<_>>>()?;
             if v.len() != n {
                 return Err(Error::invalid(format!(
@@ -220,23 +220,35 @@ pub struct SeriesInput {
     pub verdict_at: Option<Vec<Rational>>,
 }
 
-/// Parses a root value such as `-0.003371` or `-0.1592 + 3.504*I` exactly.
+/// Parses a root value such as `-0.003371`, `2/3` or `-0.1592 + 3.504*I` exactly (the grammar
+/// of [`crate::domain::parse_gaussian`]; no binary float on the way).
+///
+/// ```
+/// use hensel_lab::cli::parse_root_value;
+/// use rug::Rational;
+/// assert_eq!(parse_root_value("2/3").unwrap(), (Rational::from((2, 3)), Rational::new()));
+/// assert!(parse_root_value("x + 1").is_err());
+/// ```
 ///
 /// # Errors
-/// When the text is not a constant.
+/// [`Error::InvalidInput`] naming `--root` and the text when it is not a number.
 pub fn parse_root_value(text: &str) -> Result<(Rational, Rational)> {
-    let opts = ParseOptions {
-        vars: None,
-        imaginary_unit: Some("I".into()),
-    };
-    let p = parse_with(text, &ComplexMpfrField::new(4096), &opts)
-        .map_err(|e| Error::invalid(format!("--root: {e}")))?;
-    if !p.is_constant() {
-        return Err(Error::invalid(format!(
-            "--root must be a number, not '{text}'"
-        )));
+    read_gaussian(text, "--root")
+}
+
+/// `g(re + im·i)` over Q(i), exactly: Horner on (real, imaginary) pairs.
+fn eval_gaussian(
+    g: &DensePoly<RationalField>,
+    re: &Rational,
+    im: &Rational,
+) -> (Rational, Rational) {
+    let mut acc = (Rational::new(), Rational::new());
+    for c in g.coeffs().iter().rev() {
+        let r = Rational::from(&acc.0 * re) - Rational::from(&acc.1 * im) + c;
+        let i = Rational::from(&acc.0 * im) + Rational::from(&acc.1 * re);
+        acc = (r, i);
     }
-    ComplexMpfrField::new(4096).to_rational_parts(&p.constant_term())
+    acc
 }
 
 /// Runs `series`.
@@ -259,6 +271,10 @@ pub fn series_report(args: &SeriesInput) -> Result<(String, Value)> {
     )?;
     let target = Float::with_val(bits, &args.root.0);
     let target_im = Float::with_val(bits, &args.root.1);
+    // an exact root given by the user is the starting value itself, rounded once into the
+    // field; otherwise the nearest certified root's midpoint (exact as a rational)
+    let (value, value_im) = eval_gaussian(&g0, &args.root.0, &args.root.1);
+    let user_root_is_exact = *value.numer() == 0 && *value_im.numer() == 0;
     let chosen = set
         .roots
         .iter()
@@ -271,69 +287,68 @@ pub fn series_report(args: &SeriesInput) -> Result<(String, Value)> {
     if chosen.multiplicity > 1 {
         return Err(Error::invalid(format!(
             "the root of F(X, u0) nearest {} has multiplicity {}: no Taylor series root (use hensel-series)",
-            target.to_f64(),
+            show_root(&args.root),
             chosen.multiplicity
         )));
     }
     let is_real = chosen.is_real;
+    let start = if user_root_is_exact {
+        args.root.clone()
+    } else {
+        (
+            super::exact_midpoint(&chosen.re)?,
+            if is_real {
+                Rational::new()
+            } else {
+                super::exact_midpoint(&chosen.im)?
+            },
+        )
+    };
     let mut out = match (args.field, is_real) {
         (FieldSpec::Q, true) => {
-            let (re, im) = &args.root;
-            if *im.numer() != 0 || !RationalField.is_zero(&g0.eval(re)) {
-                return Err(Error::invalid(
-                    "--field q needs an exact rational root: the given --root is not a root of F(X, u0)",
-                ));
+            if !user_root_is_exact {
+                return Err(Error::invalid(format!(
+                    "--field q needs an exact rational root: the given --root {} is not a root of F(X, u0)",
+                    show_root(&args.root)
+                )));
             }
-            run(&RationalField, args, &params, re.clone())?
+            run(&RationalField, args, &params, start.0)?
         }
         (FieldSpec::Q, false) => {
             return Err(Error::invalid(
                 "--field q needs a rational root; this root is not real",
             ));
         }
-        (FieldSpec::F64, true) => run(&F64Field, args, &params, chosen.re.to_f64())?,
-        (FieldSpec::F64, false) => {
+        (FieldSpec::F64, true) => run(&F64Field, args, &params, F64Field.from_rational(&start.0))?,
+        (FieldSpec::F64, false) | (FieldSpec::ComplexF64, _) => {
             let c = ComplexF64Field;
             run(
                 &c,
                 args,
                 &params,
-                c.from_parts(&chosen.re.to_f64(), &chosen.im.to_f64()),
+                c.from_rational_parts(&start.0, &start.1)?,
             )?
         }
         (FieldSpec::Mpfr(p), true) => {
             let f = MpfrField::try_new(p)?;
-            run(&f, args, &params, Float::with_val(p, &chosen.re))?
+            run(&f, args, &params, f.from_rational(&start.0))?
         }
         (FieldSpec::Mpfr(p), false) | (FieldSpec::ComplexMpfr(p), _) => {
             let c = ComplexMpfrField::try_new(p)?;
-            let r = c.real_field();
             run(
                 &c,
                 args,
                 &params,
-                c.from_parts(
-                    &r.from_rational(&super::exact_midpoint(&chosen.re)?),
-                    &r.from_rational(&super::exact_midpoint(&chosen.im)?),
-                ),
-            )?
-        }
-        (FieldSpec::ComplexF64, _) => {
-            let c = ComplexF64Field;
-            run(
-                &c,
-                args,
-                &params,
-                c.from_parts(&chosen.re.to_f64(), &chosen.im.to_f64()),
+                c.from_rational_parts(&start.0, &start.1)?,
             )?
         }
         (FieldSpec::BallMpfr(p), true) => {
             let f = BallMpfrField::try_new(p)?;
-            run(&f, args, &params, f.from_point(&chosen.re))?
+            run(&f, args, &params, f.from_rational(&start.0))?
         }
         (FieldSpec::BallF64, true) => {
             let f = BallF64Field;
-            run(&f, args, &params, f.from_f64(chosen.re.to_f64())?)?
+            run(&f, args, &params, f.from_rational(&start.0))?
         }
         (FieldSpec::BallMpfr(_) | FieldSpec::BallF64, false) => {
             return Err(Error::invalid(
@@ -393,6 +408,15 @@ pub fn series_report(args: &SeriesInput) -> Result<(String, Value)> {
     out["nearest_collisions"] = Value::Array(coll);
     let text = render_text(&out);
     Ok((text, out))
+}
+
+/// The user's root as typed back, exactly (`2/3`, `-1/10 + 7/2*I`).
+fn show_root((re, im): &(Rational, Rational)) -> String {
+    if *im.numer() == 0 {
+        re.to_string()
+    } else {
+        format!("{re} + {im}*I")
+    }
 }
 
 fn distance(re: &Float, im: &Float, tr: &Float, ti: &Float) -> f64 {

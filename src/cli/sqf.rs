@@ -50,7 +50,7 @@ pub struct SqfArgs {
     #[arg(long)]
     pub approx: bool,
     /// Tolerance of the approximate decomposition (default 1e-3).
-    #[arg(long, requires = "approx")]
+    #[arg(long, requires = "approx", allow_hyphen_values = true)]
     pub tol: Option<String>,
     /// `--field` / `--prec` (only with --approx).
     #[command(flatten)]
@@ -73,7 +73,7 @@ pub struct SqfArgs {
 /// Bad input of any argument, and as [`sqf_report`].
 pub fn sqf_command(args: &SqfArgs) -> Result<(String, Value)> {
     let poly = poly_or_aircraft(&args.source, &args.aircraft)?;
-    let poly = substitute_values(&poly, &assignments(args.at.as_deref())?)?;
+    let poly = substitute_values(&poly, &assignments(args.at.as_deref(), "--at")?)?;
     sqf_report(&SqfInput {
         poly,
         var: args.var.clone(),
@@ -117,7 +117,7 @@ pub struct GcdArgs {
     #[arg(long)]
     pub var: Option<String>,
     /// Tolerance: compute the approximate GCD.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub tol: Option<String>,
     /// `--field` / `--prec` (only with --tol).
     #[command(flatten)]
@@ -130,7 +130,8 @@ pub struct GcdArgs {
     pub output: OutputArgs,
 }
 
-/// Parses a tolerance: a positive number such as `1e-10` or `1/1000` (any exponent).
+/// Parses a tolerance: a positive number such as `1e-10` or `1/1000` (any exponent), read
+/// exactly ([`crate::domain::parse_rational`]) and held as an extended-range [`Magnitude`].
 ///
 /// # Errors
 /// [`Error::InvalidInput`] for text that is not a positive number.
@@ -141,12 +142,7 @@ pub struct GcdArgs {
 /// assert!(parse_tolerance("-1").is_err() && parse_tolerance("x").is_err());
 /// ```
 pub fn parse_tolerance(text: &str) -> Result<Magnitude> {
-    let p = parse_exact(text)
-        .map_err(|e| Error::invalid(format!("--tol: '{text}' is not a number ({e})")))?;
-    if !p.is_constant() {
-        return Err(Error::invalid(format!("--tol: '{text}' is not a number")));
-    }
-    let q = p.constant_term();
+    let q = crate::domain::read_rational(text, "--tol")?;
     if q <= 0 {
         return Err(Error::invalid(format!("--tol: '{text}' must be positive")));
     }

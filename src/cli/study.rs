@@ -194,7 +194,7 @@ impl CancellationArgs {
 pub fn cancellation_command(args: &CancellationArgs) -> Result<(String, Value)> {
     let input = args.input()?;
     let point = match args.point.as_deref() {
-        Some(p) => values_in_order(&args.params, &assignments(Some(p))?, "--point")?,
+        Some(p) => values_in_order(&args.params, &assignments(Some(p), "--point")?, "--point")?,
         None => Vec::new(),
     };
     let number =

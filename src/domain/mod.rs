@@ -41,6 +41,7 @@
 
 pub mod ball;
 mod complex;
+mod exact_number;
 mod f64_field;
 mod field_spec;
 pub mod kronecker;
@@ -56,6 +57,7 @@ mod zp;
 
 pub use ball::{BallF64Field, BallMpfrField, F64Ball, MpfrBall, with_increasing_precision};
 pub use complex::{ComplexF64Field, ComplexMpfrField};
+pub use exact_number::{parse_gaussian, parse_rational, read_gaussian, read_rational};
 pub use f64_field::F64Field;
 pub use field_spec::FieldSpec;
 pub use magnitude::Magnitude;

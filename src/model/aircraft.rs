@@ -2,12 +2,14 @@
 //! constants. See `data/aircraft/paper.toml` for the annotated reference file and
 //! `docs/model.md` for the meaning of every key.
 //!
-//! Numbers are read **exactly**: a TOML float is taken as the shortest decimal that reads back
-//! to it (so `0.11` is 11/100), and the `[constants]` are decimal strings (`"0.315"` = 63/200).
+//! Numbers are read **exactly**: a TOML float is read from its literal as written, never
+//! through f64 (so `0.11` is 11/100 and `0.100000000000000000001` keeps its last digit), a
+//! number may also be a string in the grammar of [`crate::domain::parse_rational`] (`"2/3"`),
+//! and the `[constants]` are decimal strings (`"0.315"` = 63/200).
 //! A scenario is a copy of the file with some values changed — for a damaged tail, a smaller
 //! `tail_area`.
 
-use crate::domain::parse_decimal;
+use crate::domain::parse_rational;
 use crate::error::{Error, Result};
 use rug::Rational;
 use std::path::Path;
@@ -145,7 +147,14 @@ impl Aircraft {
         let doc: toml::Table = text
             .parse()
             .map_err(|e: toml::de::Error| Error::invalid(format!("{origin}: {e}")))?;
-        let ctx = Ctx { origin, doc: &doc };
+        // the same text again, keeping each value's span: a float is read from its literal
+        let raw = toml_edit::ImDocument::parse(text).ok();
+        let ctx = Ctx {
+            origin,
+            doc: &doc,
+            text,
+            raw,
+        };
         let format = ctx.integer("format")?;
         if format != 1 {
             return Err(Error::invalid(format!(
@@ -211,6 +220,8 @@ impl Aircraft {
 struct Ctx<'a> {
     origin: &'a str,
     doc: &'a toml::Table,
+    text: &'a str,
+    raw: Option<toml_edit::ImDocument<&'a str>>,
 }
 
 impl Ctx<'_> {
@@ -253,6 +264,32 @@ impl Ctx<'_> {
         }
     }
 
+    /// The literal of `section.key` as written in the file (TOML's `_` digit separators
+    /// removed), for reading a float exactly.
+    fn literal(&self, section: &str, key: &str) -> Option<String> {
+        let item = self
+            .raw
+            .as_ref()?
+            .as_table()
+            .get(section)?
+            .as_table_like()?
+            .get(key)?;
+        Some(self.text.get(item.span()?)?.replace('_', ""))
+    }
+
+    /// A TOML float, exactly as written (its literal), not as the f64 toml reads it.
+    fn float(&self, section: &str, key: &str, x: f64) -> Result<Rational> {
+        let what = format!("{section}.{key}");
+        if !x.is_finite() {
+            return Err(self.bad(&what, "must be a finite number"));
+        }
+        match self.literal(section, key) {
+            Some(lit) => parse_rational(&lit).map_err(|m| self.bad(&what, &m)),
+            // no span (not expected): the shortest decimal that reads back to x
+            None => parse_rational(&format!("{x:?}")).map_err(|m| self.bad(&what, &m)),
+        }
+    }
+
     fn number(&self, section: &str, key: &str) -> Result<Rational> {
         let what = format!("{section}.{key}");
         let value = self
@@ -261,12 +298,8 @@ impl Ctx<'_> {
             .ok_or_else(|| self.missing(&what))?;
         match value {
             toml::Value::Integer(i) => Ok(Rational::from(*i)),
-            toml::Value::Float(x) if x.is_finite() => {
-                // the shortest decimal that reads back to x: what the user wrote
-                parse_signed_decimal(&format!("{x:?}")).map_err(|m| self.bad(&what, &m))
-            }
-            toml::Value::Float(_) => Err(self.bad(&what, "must be a finite number")),
-            toml::Value::String(s) => parse_signed_decimal(s.trim())
+            toml::Value::Float(x) => self.float(section, key, *x),
+            toml::Value::String(s) => parse_rational(s.trim())
                 .map_err(|m| self.bad(&what, &format!("is not a number: {m}"))),
             _ => Err(self.bad(&what, "must be a number")),
         }
@@ -310,22 +343,12 @@ impl Ctx<'_> {
         let what = format!("{section}.{key}");
         match self.table(section)?.get(key) {
             None => Err(self.missing(&what)),
-            Some(toml::Value::String(s)) => parse_signed_decimal(s.trim())
+            Some(toml::Value::String(s)) => parse_rational(s.trim())
                 .map_err(|m| self.bad(&what, &format!("is not a decimal number: {m}"))),
             Some(toml::Value::Integer(i)) => Ok(Rational::from(*i)),
-            Some(toml::Value::Float(x)) if x.is_finite() => {
-                parse_signed_decimal(&format!("{x:?}")).map_err(|m| self.bad(&what, &m))
-            }
+            Some(toml::Value::Float(x)) => self.float(section, key, *x),
             Some(_) => Err(self.bad(&what, "must be a decimal string such as \"0.315\"")),
         }
-    }
-}
-
-/// A decimal with an optional sign, exactly.
-fn parse_signed_decimal(s: &str) -> std::result::Result<Rational, String> {
-    match s.strip_prefix('-') {
-        Some(rest) => parse_decimal(rest).map(|q| -q),
-        None => parse_decimal(s.strip_prefix('+').unwrap_or(s)),
     }
 }
 
@@ -340,6 +363,34 @@ mod tests {
         assert_eq!(a.physical.inertia_roll, Rational::from(18_000_000));
         assert_eq!(a.printed.get("Fas").unwrap(), &Rational::from((67, 10000)));
         assert_eq!(a.printed.get("T2p").unwrap(), &Rational::from((1, 500)));
+    }
+
+    #[test]
+    fn float_literals_are_read_as_written_not_through_f64() {
+        // 250000 + 10^-17 is 250000.0 in f64; the exact value must survive
+        let text = PAPER_AIRCRAFT_TOML
+            .replace("mass = 250000.0", "mass = 250_000.000_000_000_000_000_01")
+            .replace("wing_area = 350.0", "wing_area = \"1051/3\"");
+        let a = Aircraft::from_toml(&text, "x.toml").unwrap();
+        let tiny = Rational::from((1, rug::Integer::from(rug::Integer::u_pow_u(10, 17))));
+        assert_eq!(a.physical.mass, Rational::from(250_000) + tiny);
+        assert_eq!(a.physical.wing_area, Rational::from((1051, 3)));
+        let text = PAPER_AIRCRAFT_TOML.replace("mass = 250000.0", "mass = 2.5e-400");
+        let a = Aircraft::from_toml(&text, "x.toml").unwrap();
+        let want = Rational::from((25, rug::Integer::from(rug::Integer::u_pow_u(10, 401))));
+        assert_eq!(a.physical.mass, want);
+        for bad in [
+            "mass = nan",
+            "mass = inf",
+            "mass = \"nan\"",
+            "mass = \"1/0\"",
+        ] {
+            let text = PAPER_AIRCRAFT_TOML.replace("mass = 250000.0", bad);
+            let e = Aircraft::from_toml(&text, "x.toml")
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("physical.mass"), "{bad}: {e}");
+        }
     }
 
     #[test]

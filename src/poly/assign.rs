@@ -1,14 +1,14 @@
 //! Values for variables: the `name=value,...` lists of the command line (`--at`, `--shift`,
 //! `--point`), read exactly, and their substitution into polynomials over Q.
 
-use super::{MultiPoly, parse_exact};
-use crate::domain::RationalField;
+use super::MultiPoly;
+use crate::domain::{RationalField, read_rational};
 use crate::error::{Error, Result};
 use crate::poly::Vars;
 use rug::Rational;
 
-/// Parses `name=value,name=value` (values are constant expressions: `1/1000`, `0.001`,
-/// `-2e-3`).
+/// Parses `name=value,name=value`; each value is an exact number in the grammar of
+/// [`crate::domain::parse_rational`] (`1/1000`, `0.001`, `-2e-3`, `1e-400`).
 ///
 /// ```
 /// use hensel_lab::poly::parse_assignments;
@@ -31,18 +31,11 @@ pub fn parse_assignments(text: &str) -> Result<Vec<(String, Rational)>> {
             .ok_or_else(|| Error::invalid(format!("'{part}' is not of the form name=value")))?;
         let name = name.trim();
         Vars::new([name])?;
-        let v = parse_exact(value.trim())
-            .map_err(|e| Error::invalid(format!("value of '{name}': {e}")))?;
-        if !v.is_constant() {
-            return Err(Error::invalid(format!(
-                "value of '{name}' must be a number, not '{}'",
-                value.trim()
-            )));
-        }
+        let v = read_rational(value.trim(), &format!("the value of '{name}'"))?;
         if out.iter().any(|(n, _): &(String, Rational)| n == name) {
             return Err(Error::invalid(format!("'{name}' is assigned twice")));
         }
-        out.push((name.to_string(), v.constant_term()));
+        out.push((name.to_string(), v));
     }
     Ok(out)
 }
