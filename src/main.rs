@@ -25,7 +25,9 @@ enum Command {
     /// Fields: q (rational root), f64, mpfr:BITS, ball:BITS, ball-f64; default mpfr:256.
     Series(cli::SeriesArgs),
     /// The main job: recompute every number the paper prints and write report.md and
-    /// report.json (paper, ours, status, explanation) into DIR.
+    /// report.json (paper, ours, status, explanation) into DIR. With --json, stdout is
+    /// report.json's object (every item, ladder and study) plus "out", "files" (the report's
+    /// files) and "summary" (the counts of the text line).
     Reproduce(cli::ReproduceArgs),
     /// Studies: the precision ladder of a pipeline stage on any input, problem A.
     Study {

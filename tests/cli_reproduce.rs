@@ -12,7 +12,13 @@ fn reproduce_writes_the_report() {
     let run = |dir: &std::path::Path| {
         Command::cargo_bin("hensel-lab")
             .unwrap()
-            .args(["reproduce", "--quick", "--out", dir.to_str().unwrap()])
+            .args([
+                "reproduce",
+                "--quick",
+                "--json",
+                "--out",
+                dir.to_str().unwrap(),
+            ])
             .output()
             .unwrap()
     };
@@ -84,6 +90,31 @@ fn reproduce_writes_the_report() {
     let csv = std::fs::read_to_string(out.join("ladder/hensel.csv")).unwrap();
     assert!(csv.starts_with("stage,rung,bits_used,label,value,reference,rel_error,digits_lost"));
     assert!(csv.lines().count() > 50);
+    // --json prints what its help says: report.json's object, plus out, files and summary
+    let printed: serde_json::Value =
+        serde_json::from_slice(&r.stdout).expect("stdout is one JSON object");
+    for (k, v) in json.as_object().unwrap() {
+        assert_eq!(&printed[k], v, "--json and report.json differ in {k}");
+    }
+    assert_eq!(printed["out"], out.to_str().unwrap());
+    for f in printed["files"].as_array().unwrap() {
+        assert!(
+            out.join(f.as_str().unwrap()).is_file(),
+            "{f} is not in the report"
+        );
+    }
+    assert_eq!(
+        printed["files"].as_array().unwrap().len(),
+        2 + 2 * ladders.len() + json["plots"].as_array().unwrap().len()
+    );
+    let summary = &printed["summary"];
+    assert_eq!(summary["items"], items.len());
+    for s in ["reproduced", "misprint", "differs"] {
+        let n = items.iter().filter(|i| i["status"] == s).count();
+        assert_eq!(summary[s], n, "{s}");
+    }
+    assert_eq!(summary["stages"], ladders.len());
+    assert!(summary["seconds"].as_f64().unwrap() > 0.0);
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
         md.contains("## Precision ladder")

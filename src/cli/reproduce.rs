@@ -17,7 +17,7 @@ pub struct ReproduceArgs {
     /// Smaller studies (lower orders, four rungs, a coarse root locus): for tests.
     #[arg(long, hide = true)]
     pub quick: bool,
-    /// `--json` (the report's items).
+    /// `--json`: report.json's object on stdout (see the command's description).
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -27,7 +27,10 @@ const STEPS: u64 = 9;
 
 /// Runs `reproduce`: the report items, the studies, and the report written into `--out`
 /// (`report.md`, `report.json`, the ladders' CSV and JSON, and the SVG plots when built with
-/// the `plots` feature). Returns a one-line summary and `{"items", "out"}`.
+/// the `plots` feature). Returns a one-line summary and, for `--json`, the object of
+/// `report.json` ([`reproduce::report_json`]: every item and every study) with `"out"` (the
+/// directory), `"files"` (the report's files, relative to it) and `"summary"` (the counts
+/// the text line gives: items, reproduced, misprint, differs, stages, seconds).
 ///
 /// # Errors
 /// [`Error::InvalidInput`] when `--out` exists and is not a previous report;
@@ -62,6 +65,24 @@ pub fn reproduce_command(args: &ReproduceArgs) -> Result<(String, Value)> {
         args.out.display(),
         progress.elapsed()
     );
-    let value = json!({"items": items, "out": args.out.display().to_string()});
+    let mut value = reproduce::report_json(&items, Some(&st));
+    let mut files = vec!["report.md".to_string(), "report.json".to_string()];
+    for l in &st.ladders {
+        files.push(format!("ladder/{}.csv", l.stage));
+        files.push(format!("ladder/{}.json", l.stage));
+    }
+    if let Some(plots) = value["plots"].as_array() {
+        files.extend(plots.iter().filter_map(|p| p.as_str().map(str::to_string)));
+    }
+    value["out"] = json!(args.out.display().to_string());
+    value["files"] = json!(files);
+    value["summary"] = json!({
+        "items": items.len(),
+        "reproduced": count("reproduced"),
+        "misprint": count("misprint"),
+        "differs": count("differs"),
+        "stages": st.ladders.len(),
+        "seconds": progress.elapsed(),
+    });
     Ok((text, value))
 }

@@ -551,25 +551,15 @@ pub fn write_report(dir: &Path, items: &[Item], studies: Option<&Studies>) -> Re
     Ok(())
 }
 
-/// Writes the report's files into the (fresh, temporary) directory `tmp`.
-fn fill_report(tmp: &Path, items: &[Item], studies: Option<&Studies>) -> Result<()> {
-    let io = |path: &Path| {
-        let path = path.to_path_buf();
-        move |source| Error::Io { path, source }
-    };
-    let mut md = render_markdown(items);
+/// The object of `report.json`: `{"items", "generator"}` and, with the studies, `"ladders"`
+/// (each rung without its per-coefficient table, which is in `ladder/<stage>.json`),
+/// `"hensel_by_order"`, `"problem_a"`, `"problem_b"`, `"root_locus"` and `"plots"` (the SVG
+/// files written; empty without the `plots` feature).
+pub fn report_json(items: &[Item], studies: Option<&Studies>) -> serde_json::Value {
     let mut json = serde_json::json!({ "items": items, "generator": format!("hensel-lab {}", env!("CARGO_PKG_VERSION")) });
     if let Some(st) = studies {
-        md += &super::studies::render_markdown(st);
-        let ladder_dir = tmp.join("ladder");
-        std::fs::create_dir(&ladder_dir).map_err(io(&ladder_dir))?;
         let mut summaries = Vec::new();
         for l in &st.ladders {
-            let csv = ladder_dir.join(format!("{}.csv", l.stage));
-            std::fs::write(&csv, l.to_csv()).map_err(io(&csv))?;
-            let js = ladder_dir.join(format!("{}.json", l.stage));
-            std::fs::write(&js, serde_json::to_string_pretty(l).unwrap_or_default())
-                .map_err(io(&js))?;
             let mut summary = serde_json::to_value(l).unwrap_or_default();
             if let Some(rungs) = summary["rungs"].as_array_mut() {
                 for r in rungs {
@@ -578,8 +568,6 @@ fn fill_report(tmp: &Path, items: &[Item], studies: Option<&Studies>) -> Result<
             }
             summaries.push(summary);
         }
-        #[cfg(feature = "plots")]
-        super::studies::write_plots(tmp, st)?;
         json["ladders"] = serde_json::Value::Array(summaries);
         json["hensel_by_order"] = serde_json::to_value(&st.hensel_by_order).unwrap_or_default();
         json["problem_a"] = serde_json::to_value(&st.problem_a).unwrap_or_default();
@@ -590,6 +578,31 @@ fn fill_report(tmp: &Path, items: &[Item], studies: Option<&Studies>) -> Result<
         } else {
             serde_json::json!([])
         };
+    }
+    json
+}
+
+/// Writes the report's files into the (fresh, temporary) directory `tmp`.
+fn fill_report(tmp: &Path, items: &[Item], studies: Option<&Studies>) -> Result<()> {
+    let io = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| Error::Io { path, source }
+    };
+    let mut md = render_markdown(items);
+    let json = report_json(items, studies);
+    if let Some(st) = studies {
+        md += &super::studies::render_markdown(st);
+        let ladder_dir = tmp.join("ladder");
+        std::fs::create_dir(&ladder_dir).map_err(io(&ladder_dir))?;
+        for l in &st.ladders {
+            let csv = ladder_dir.join(format!("{}.csv", l.stage));
+            std::fs::write(&csv, l.to_csv()).map_err(io(&csv))?;
+            let js = ladder_dir.join(format!("{}.json", l.stage));
+            std::fs::write(&js, serde_json::to_string_pretty(l).unwrap_or_default())
+                .map_err(io(&js))?;
+        }
+        #[cfg(feature = "plots")]
+        super::studies::write_plots(tmp, st)?;
     }
     std::fs::write(tmp.join("report.md"), md).map_err(io(tmp))?;
     std::fs::write(
