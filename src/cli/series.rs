@@ -40,7 +40,8 @@ pub struct SeriesArgs {
     /// The expansion point u0 (default: all parameters 0).
     #[arg(long, value_name = "NAME=VALUE,...")]
     pub point: Option<String>,
-    /// The root of F(X, u0) nearest this value is expanded (e.g. -0.003371 or "-0.16 + 3.5*I").
+    /// The root of F(X, u0) nearest this value is expanded (e.g. -0.003371, 2/3 or
+    /// "-0.16 + 3.5*I"; read exactly, so over q it must be the exact root).
     #[arg(long, allow_hyphen_values = true)]
     pub root: String,
     /// The total degree k of the expansion.
