@@ -162,6 +162,18 @@ fn at_values_are_exact_decimals_and_tiny_ones_survive() {
     assert_eq!(tiny, exact);
     assert_refused_naming(&["sqf", "x^2 - a", "--at", "a=nan"], "--at", "nan");
     assert_refused_naming(&["sqf", "x^2 - a", "--at", "a=1/x"], "--at", "1/x");
+    assert_refused_naming(&["perturb", "--at", "alpha_m0=nan"], "--at", "nan");
+    assert_refused_naming(&["charpoly", "--at", "alpha_m0=1/x"], "--at", "1/x");
+    let series = ["series", "X^2 - 1 - u", "--params", "u", "--root", "1"];
+    for (flag, value, bad) in [
+        ("--point", "u=nan", "nan"),
+        ("--verdict-at", "u=0.1.1", "0.1.1"),
+        ("--at", "v=inf", "inf"),
+    ] {
+        let mut args = series.to_vec();
+        args.extend([flag, value]);
+        assert_refused_naming(&args, flag, bad);
+    }
 }
 
 #[test]
