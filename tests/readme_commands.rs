@@ -23,8 +23,8 @@ use std::time::Duration;
 const NOT_RUN: &[(&str, &str)] = &[
     (
         "cargo run --release -- reproduce",
-        "the full report, about 20 s in release and minutes in the test profile; \
-         tests/cli_reproduce.rs runs `reproduce --quick`",
+        "the full report, about 20 s in release and slower in the test profile (the whole \
+         test should stay near 10 s); tests/cli_reproduce.rs runs `reproduce --quick`",
     ),
     ("cargo test", "the test suite this test is part of"),
     (
