@@ -41,7 +41,7 @@ fn dash_reads_stdin_for_expr_and_for_file() {
     assert!(out.status.success());
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["factors"][1]["multiplicity"], 2);
-    assert_eq!(v["factors"][1]["poly"], "x - 1");
+    assert_eq!(v["factors"][1]["poly"]["text"], "x - 1");
     // a parse error in stdin text still has its position
     let out = hensel()
         .args(["expand", "-"])

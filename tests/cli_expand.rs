@@ -12,10 +12,10 @@ fn exact_expansion_as_json() {
     assert_eq!(v["field"], "q");
     // binomial theorem: C(5,k)/3^(5−k)
     assert_eq!(
-        v["poly"],
+        v["poly"]["text"],
         "x^5 + 5/3*x^4 + 10/9*x^3 + 10/27*x^2 - x*y + 5/81*x + 1/243"
     );
-    assert_eq!(v["vars"], serde_json::json!(["x", "y"]));
+    assert_eq!(v["poly"]["vars"], serde_json::json!(["x", "y"]));
 }
 
 /// Every printed coefficient is the exact coefficient rounded once to the field.
@@ -31,8 +31,8 @@ fn mpfr_and_f64_coefficients_are_correctly_rounded() {
     for (field, prec) in [("mpfr:200", 200u32), ("f64", 53), ("mpfr:30", 30)] {
         let v = json_of(&["expand", "(x + 1/3)^5 - x*y", "--field", field, "--json"]);
         assert_eq!(v["field"], field);
-        assert_eq!(v["accuracy"]["precision_bits"], prec);
-        let poly = v["poly"].as_str().unwrap();
+        assert_eq!(v["precision_bits"], prec);
+        let poly = v["poly"]["text"].as_str().unwrap();
         let terms: Vec<&str> = poly.split(" + ").flat_map(|t| t.split(" - ")).collect();
         for (k, q) in &exact {
             let suffix = match k {
@@ -102,7 +102,7 @@ fn file_input_and_missing_file() {
     let f = dir.join("p.txt");
     std::fs::write(&f, "x^2\n  - 1\n").unwrap();
     let v = json_of(&["expand", "--file", f.to_str().unwrap(), "--json"]);
-    assert_eq!(v["poly"], "x^2 - 1");
+    assert_eq!(v["poly"]["text"], "x^2 - 1");
     let out = hensel()
         .args([
             "expand",
@@ -132,8 +132,8 @@ fn ball_fields_on_the_command_line() {
     for (field, prec) in [("ball:128", 128u32), ("ball-f64", 53)] {
         let v = json_of(&["expand", "(x + 1/3)^2", "--field", field, "--json"]);
         assert_eq!(v["field"], field);
-        assert_eq!(v["accuracy"]["precision_bits"], prec);
-        let poly = v["poly"].as_str().unwrap();
+        assert_eq!(v["precision_bits"], prec);
+        let poly = v["poly"]["text"].as_str().unwrap();
         // the constant term 1/9, correctly rounded at the midpoint precision
         let last = poly.rsplit(" + ").next().unwrap();
         let got = Float::parse(last)

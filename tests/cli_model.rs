@@ -8,7 +8,7 @@ use common::{fixture, hensel, json_of};
 fn charpoly_json_has_poly_and_factors() {
     let v = json_of(&["charpoly", "--json"]);
     let f = fixture();
-    let ours = hensel_lab::poly::parse_exact(v["poly"].as_str().unwrap()).unwrap();
+    let ours = hensel_lab::poly::parse_exact(v["poly"]["text"].as_str().unwrap()).unwrap();
     let theirs = hensel_lab::poly::parse_exact(f["charpoly"].as_str().unwrap()).unwrap();
     assert!(ours.eq_exact(&theirs));
     let factors = v["factors"].as_array().unwrap();
@@ -31,7 +31,7 @@ fn charpoly_at_a_point_is_exact() {
         "--json",
     ]);
     let f = fixture();
-    let p = hensel_lab::poly::parse_exact(v["poly"].as_str().unwrap()).unwrap();
+    let p = hensel_lab::poly::parse_exact(v["poly"]["text"].as_str().unwrap()).unwrap();
     let u = p.to_univariate(p.vars().require("X").unwrap());
     for (i, s) in f["c_at_am_0.001"]["exact"]
         .as_array()
@@ -59,12 +59,12 @@ fn model_shows_constants_and_matrix() {
     let c = &v["constants"][0];
     assert_eq!(c["name"], "Lp");
     assert_eq!(c["used"], "11/10");
-    assert_eq!(v["matrix"][0][0], "-39/5000"); // −2D'
-    assert_eq!(v["matrix"][6][8], "-883/100*alpha_m0"); // −am·Q'_o
+    assert_eq!(v["matrix"][0][0]["text"], "-39/5000"); // −2D'
+    assert_eq!(v["matrix"][6][8]["text"], "-883/100*alpha_m0"); // −am·Q'_o
     let d = json_of(&["model", "--constants", "derived", "--json"]);
     assert_eq!(d["constants"][0]["used"], d["constants"][0]["derived"]);
     let s = json_of(&["model", "--symbolic", "--json"]);
-    assert_eq!(s["matrix"][6][1], "alpha_m0*Ap + Qvv"); // misprint 1 corrected: A', not L'
+    assert_eq!(s["matrix"][6][1]["text"], "alpha_m0*Ap + Qvv"); // misprint 1 corrected: A', not L'
 }
 
 #[test]
@@ -93,7 +93,7 @@ fn charpoly_of_a_matrix_file() {
     // [[a, 1], [1, a]]: det(xI − A) = (x − a)^2 − 1
     std::fs::write(&path, "2 2\na, 1\n1, a\n").unwrap();
     let v = json_of(&["charpoly", "--matrix", path.to_str().unwrap(), "--json"]);
-    let p = hensel_lab::poly::parse_exact(v["poly"].as_str().unwrap()).unwrap();
+    let p = hensel_lab::poly::parse_exact(v["poly"]["text"].as_str().unwrap()).unwrap();
     let expected = hensel_lab::poly::parse_exact("(x - a)^2 - 1").unwrap();
     assert!(p.eq_exact(&expected));
     let v = json_of(&[
@@ -104,7 +104,7 @@ fn charpoly_of_a_matrix_file() {
         "t",
         "--json",
     ]);
-    assert!(v["poly"].as_str().unwrap().contains("t^2"));
+    assert!(v["poly"]["text"].as_str().unwrap().contains("t^2"));
     std::fs::write(&path, "2 2\na, 1\n1, (a\n").unwrap();
     let out = hensel()
         .args(["charpoly", "--matrix", path.to_str().unwrap()])

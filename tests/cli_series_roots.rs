@@ -3,6 +3,7 @@
 mod common;
 
 use common::{fixture, hensel, json_of};
+use hensel_lab::encode::json::terms_text;
 
 /// Section 4.1: the roots of C(X, 0.001, 0, 0), against the independent 40-digit values;
 /// the paper's "0.0002192" is really negative (misprint 7).
@@ -16,7 +17,7 @@ fn roots_of_the_aircraft_polynomial() {
     ]);
     let v = json_of(&[
         "roots",
-        c["poly"].as_str().unwrap(),
+        c["poly"]["text"].as_str().unwrap(),
         "--digits",
         "30",
         "--json",
@@ -100,10 +101,10 @@ fn series_json_conventions() {
         "1",
         "--json",
     ]);
-    let terms = v["terms"].as_array().unwrap();
+    let terms = terms_text(&v["series"]);
     assert_eq!(terms.len(), 10);
-    let f2 = terms.iter().find(|t| t["monomial"] == "f_plus^2").unwrap();
-    let c: f64 = f2["coeff"].as_str().unwrap().parse().unwrap();
+    let f2 = terms.iter().find(|t| t.0 == "f_plus^2").unwrap();
+    let c: f64 = f2.1.parse().unwrap();
     assert!((c - 0.1677).abs() < 5e-5);
     assert_eq!(v["degree_norms"].as_array().unwrap().len(), 4);
     assert!(v["radius_estimate"].is_string());
@@ -125,7 +126,7 @@ fn series_json_conventions() {
         "--json",
     ]);
     // X = (3 − √(1 + 4u))/2 = 1 − u + u^2 − 2u^3 + 5u^4 (signed Catalan numbers)
-    let coeffs: Vec<&str> = v["terms"]
+    let coeffs: Vec<&str> = v["series"]["terms"]
         .as_array()
         .unwrap()
         .iter()
@@ -176,18 +177,14 @@ fn perturb_agrees_with_series() {
             (e["zeta"]["re"].as_str().unwrap().parse::<f64>().unwrap() + 0.003371).abs() < 1e-6
         })
         .expect("the eigenvalue -0.003371");
-    let ps = eig["eigenvalue_series"].as_array().unwrap();
-    let ss = s["terms"].as_array().unwrap();
+    let ps = terms_text(&eig["eigenvalue_series"]);
+    let ss = terms_text(&s["series"]);
     assert_eq!(ps.len(), ss.len());
-    for t in ss {
-        let other = ps.iter().find(|q| q["monomial"] == t["monomial"]).unwrap();
-        let a: f64 = t["coeff"].as_str().unwrap().parse().unwrap();
-        let b: f64 = other["coeff"].as_str().unwrap().parse().unwrap();
-        assert!(
-            (a - b).abs() <= 1e-14 * a.abs(),
-            "{}: {a} vs {b}",
-            t["monomial"]
-        );
+    for t in &ss {
+        let other = ps.iter().find(|q| q.0 == t.0).unwrap();
+        let a: f64 = t.1.parse().unwrap();
+        let b: f64 = other.1.parse().unwrap();
+        assert!((a - b).abs() <= 1e-14 * a.abs(), "{}: {a} vs {b}", t.0);
     }
     // the zero eigenvalue of the lateral block stays exactly zero
     assert!(p["eigenvalues"].as_array().unwrap().len() == 9);
@@ -215,7 +212,7 @@ fn hensel_subcommand() {
         .as_array()
         .unwrap()
         .iter()
-        .map(|s| s.as_str().unwrap())
+        .map(|s| s["text"].as_str().unwrap())
         .collect();
     assert_eq!(f, ["X - u - 1", "u^2 + X + 2"]);
     let v = json_of(&[
@@ -240,7 +237,7 @@ fn hensel_subcommand() {
         "f64",
         "--json",
     ]);
-    let g1 = hensel_lab::poly::parse_exact(v["factors"][0].as_str().unwrap()).unwrap();
+    let g1 = hensel_lab::poly::parse_exact(v["factors"][0]["text"].as_str().unwrap()).unwrap();
     let e: Vec<u32> = g1
         .vars()
         .names()

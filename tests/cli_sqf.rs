@@ -10,14 +10,14 @@ fn exact_sqf_and_gcd() {
     let f = v["factors"].as_array().unwrap();
     assert!(
         f.iter()
-            .any(|x| x["multiplicity"] == 3 && x["poly"] == "x - 1")
+            .any(|x| x["multiplicity"] == 3 && x["poly"]["text"] == "x - 1")
     );
     assert!(
         f.iter()
-            .any(|x| x["multiplicity"] == 1 && x["poly"] == "x + 2")
+            .any(|x| x["multiplicity"] == 1 && x["poly"]["text"] == "x + 2")
     );
     let g = json_of(&["gcd", "x^2 - 1", "x^2 + 2*x + 1", "--json"]);
-    assert_eq!(g["gcd"], "x + 1");
+    assert_eq!(g["gcd"]["text"], "x + 1");
     let out = hensel().args(["sqf", "x^2 +"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
 }

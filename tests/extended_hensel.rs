@@ -379,15 +379,15 @@ fn cli_json_shape() {
         j["newton_polygon"],
         serde_json::json!([[3, "0"], [1, "1"], [0, "3"]])
     );
-    assert_eq!(j["newton_polynomial"], "Y^3 - Y*a");
+    assert_eq!(j["newton_polynomial"]["text"], "Y^3 - Y*a");
     assert_eq!(j["branches"].as_array().unwrap().len(), 3);
     assert_eq!(j["branches"][0]["leading"], "sqrt_a");
     assert_eq!(j["branches"][0]["terms"][2]["degree"], "3/2");
     assert_eq!(
-        j["branches"][0]["terms"][2]["numerator"],
+        j["branches"][0]["terms"][2]["numerator"]["text"],
         "sqrt_a^3 + sqrt_a*b"
     );
-    assert_eq!(j["branches"][0]["terms"][2]["denominator"], "1");
+    assert_eq!(j["branches"][0]["terms"][2]["denominator"]["text"], "1");
     assert_eq!(j["branches"][2]["leading"], "a*b + b^2");
 }
 
@@ -400,12 +400,15 @@ fn cli_splits_the_cluster_first() {
     a.field = cli::FieldSpec::Q;
     let (_, j) = hensel_series_cli::hensel_series_report(&a).unwrap();
     assert_eq!(j["cluster"]["multiplicity"], 2);
-    assert_eq!(j["cluster"]["factor"], "X*a*b + X^2 - a");
+    assert_eq!(j["cluster"]["factor"]["text"], "X*a*b + X^2 - a");
     let mut direct = cli_args("X^2 - a + a*b*X", &["a", "b"], 4);
     direct.field = cli::FieldSpec::Q;
     let (_, k) = hensel_series_cli::hensel_series_report(&direct).unwrap();
     assert_eq!(j["branches"], k["branches"]);
-    assert_eq!(j["branches"][0]["terms"][3]["numerator"], "-1/2*sqrt_a^2*b");
+    assert_eq!(
+        j["branches"][0]["terms"][3]["numerator"]["text"],
+        "-1/2*sqrt_a^2*b"
+    );
 }
 
 #[test]

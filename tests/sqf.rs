@@ -737,7 +737,7 @@ fn cli_exact_sqf() {
     let f = json["factors"].as_array().unwrap();
     assert_eq!(f.len(), 3);
     assert_eq!(
-        (f[1]["multiplicity"].as_u64(), f[1]["poly"].as_str()),
+        (f[1]["multiplicity"].as_u64(), f[1]["poly"]["text"].as_str()),
         (Some(2), Some("y^2 + 1"))
     );
     // errors on bad arguments
@@ -772,15 +772,19 @@ fn cli_approx_sqf_json() {
     assert_eq!(s[0]["tolerance_remainder"], "4.46e-6");
     assert_eq!(s[1]["tolerance_remainder"], "6.77e-11");
     assert_eq!(s[2]["tolerance_remainder"], "1.25e-14");
-    let c3: f64 = s[1]["centres_scaled"][0].as_str().unwrap().parse().unwrap();
+    let c3: f64 = s[1]["centres_scaled"][0]["re"]
+        .as_str()
+        .unwrap()
+        .parse()
+        .unwrap();
     assert!(rounds_to(c3, "7.4044e-6"));
     // centres in the input's variable: divided by the scale
     let scale: f64 = json["scale"].as_str().unwrap().parse().unwrap();
-    let c3x: f64 = s[1]["centres"][0].as_str().unwrap().parse().unwrap();
+    let c3x: f64 = s[1]["centres"][0]["re"].as_str().unwrap().parse().unwrap();
     assert!((c3x * scale / c3 - 1.0).abs() < 1e-15);
     assert!(
         s.iter()
-            .all(|x| x["backward_error"].is_string() && x["cofactor"].is_string())
+            .all(|x| x["backward_error"].is_string() && x["cofactor"]["terms"].is_array())
     );
     // options
     args.tol = Some("-1".into());
@@ -827,7 +831,7 @@ fn cli_gcd() {
     ))
     .unwrap();
     assert_eq!(t, "x*y + 1/2");
-    assert_eq!(j["cofactors"][0], "x^2*y - x*y^2 + 1/2*x - 1/2*y");
+    assert_eq!(j["cofactors"][0]["text"], "x^2*y - x*y^2 + 1/2*x - 1/2*y");
     let (t, _) = cli_sqf::gcd_command(&args("6*(x - 1/3)^2", "9*(x - 1/3)*(x + 1)", None)).unwrap();
     assert_eq!(t, "x - 1/3");
     let mut a = args("x^2 - 3*x + 2.000000001", "x^2 + 2*x - 3", Some("1e-6"));
@@ -835,12 +839,14 @@ fn cli_gcd() {
     let (_, j) = cli_sqf::gcd_command(&a).unwrap();
     assert_eq!(j["degree"], 1);
     assert!(j["backward_error"].is_string());
-    let root: f64 = j["gcd"]
+    // the monic gcd x - r: terms [x, -r]
+    assert_eq!(j["gcd"]["terms"][0]["coeff"], "1e0");
+    let minus_root: f64 = j["gcd"]["terms"][1]["coeff"]
         .as_str()
         .unwrap()
-        .trim_start_matches("x - ")
         .parse()
         .unwrap();
+    let root = -minus_root;
     assert!((root - 1.0).abs() < 1e-8);
     assert!(matches!(
         cli_sqf::gcd_command(&args("x*y", "x", Some("1e-3"))),
@@ -865,9 +871,9 @@ fn command_line() {
     assert_eq!(s.len(), 3);
     assert_eq!(s[2]["tolerance_remainder"], "1.25e-14");
     let j = common::json_of(&["sqf", "x^3 - x^2 - x + 1", "--json"]);
-    assert_eq!(j["factors"][1]["poly"], "x - 1");
+    assert_eq!(j["factors"][1]["poly"]["text"], "x - 1");
     let j = common::json_of(&["gcd", "x^2 - 1", "x^2 + 2*x + 1", "--json"]);
-    assert_eq!(j["gcd"], "x + 1");
+    assert_eq!(j["gcd"]["text"], "x + 1");
     common::hensel()
         .args(["sqf", "x^2", "--approx", "--tol", "abc"])
         .assert()

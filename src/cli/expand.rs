@@ -1,6 +1,7 @@
 //! `hensel-lab expand`: the expanded canonical form of an expression in a chosen field.
 
 use super::{FieldArgs, FieldSpec, OutputArgs, PolySourceArgs};
+use crate::encode::json::{self, Envelope};
 use crate::error::Result;
 use crate::poly::{ParseOptions, Vars, parse_with};
 use serde_json::json;
@@ -46,7 +47,8 @@ pub struct ExpandInput {
 }
 
 /// Expands exactly over Q, rounds each coefficient once into the field, and returns the
-/// printed polynomial and the JSON object `{"field", "poly", "vars", "terms", "accuracy"}`.
+/// printed polynomial and the JSON document (schema `hensel-lab/1`): the envelope, `poly`
+/// (`{vars, terms, text}`) and `accuracy`.
 ///
 /// ```
 /// use hensel_lab::cli::{expand, ExpandInput, FieldSpec};
@@ -54,7 +56,8 @@ pub struct ExpandInput {
 ///     text: "(x + 1/3)^2".into(), field: FieldSpec::Q, vars: None,
 /// }).unwrap();
 /// assert_eq!(text, "x^2 + 2/3*x + 1/9");
-/// assert_eq!(json["poly"], "x^2 + 2/3*x + 1/9");
+/// assert_eq!(json["poly"]["text"], "x^2 + 2/3*x + 1/9");
+/// assert_eq!(json["poly"]["terms"][1]["coeff"], "2/3");
 /// ```
 ///
 /// # Errors
@@ -65,25 +68,21 @@ pub fn expand(args: &ExpandInput) -> Result<(String, serde_json::Value)> {
         vars: args.vars.as_ref().map(Vars::new).transpose()?,
         imaginary_unit: args.field.is_complex().then(|| "I".to_string()),
     };
-    let (text, vars, terms) = crate::with_field!(args.field, f => {
+    let (text, poly) = crate::with_field!(args.field, f => {
         let p = parse_with(&args.text, &f, &options)?;
-        (p.to_string(), p.vars().names().to_vec(), p.len())
+        (p.to_string(), json::poly(&p))
     });
     let accuracy = match args.field.precision_bits() {
         None => json!({"exact": true}),
-        Some(bits) => json!({
+        Some(_) => json!({
             "exact": false,
-            "precision_bits": bits,
-            "relative_error_bound": args.field.unit_roundoff().to_string(),
+            "relative_error_bound": json::measure(args.field.unit_roundoff()),
             "method": "exact expansion over Q, then each coefficient rounded once to nearest",
         }),
     };
-    let value = json!({
-        "field": args.field.to_string(),
-        "poly": text,
-        "vars": vars,
-        "terms": terms,
+    let value = Envelope::new("expand", &args.field).wrap(json!({
+        "poly": poly,
         "accuracy": accuracy,
-    });
+    }));
     Ok((text, value))
 }

@@ -9,6 +9,7 @@ use crate::domain::{
     BallF64Field, BallMpfrField, ConvertExact, F64Field, Magnitude, MpfrField, RationalField, Ring,
     ZeroTest,
 };
+use crate::encode::json::{self, Envelope, JsonField};
 use crate::error::{Error, Result};
 use crate::poly::substitute_values;
 use crate::poly::{DensePoly, MultiPoly, ParseOptions, Vars, parse_exact, parse_with};
@@ -231,7 +232,7 @@ fn lift_in<F: ConvertExact>(field: &F, args: &HenselInput) -> Result<(HenselLift
     Ok((lift, defect))
 }
 
-fn render<F: ConvertExact>(
+fn render<F: ConvertExact + JsonField>(
     field: &F,
     args: &HenselInput,
     lift: HenselLift<F>,
@@ -244,19 +245,18 @@ fn render<F: ConvertExact>(
         factors[0] = factors[0].filter_terms(|e| e.iter().map(|&d| d as u64).sum::<u64>() <= k);
     }
     let strings: Vec<String> = factors.iter().map(|g| g.to_string()).collect();
-    let value = json!({
-        "field": field.name(),
+    let value = Envelope::new("hensel", &args.field).wrap(json!({
         "order": args.order,
-        "factors": strings,
-        "initial_defect": lift.initial_defect.max(defect).to_string(),
-        "step_norms": lift.step_norms.iter().map(|m| m.to_string()).collect::<Vec<_>>(),
+        "factors": factors.iter().map(json::poly).collect::<Vec<_>>(),
+        "initial_defect": json::measure(lift.initial_defect.max(defect)),
+        "step_norms": lift.step_norms.iter().map(|&m| json::measure(m)).collect::<Vec<_>>(),
         "joint_truncation": args.joint_truncation,
         "variable_note": if matches!(args.factors, InitialFactors::Cluster { .. }) {
             "factors are in the shifted (and scaled) variable: X stands for s*X_original - centre"
         } else {
             "factors are in the (scaled) variable X"
         },
-    });
+    }));
     let mut text = format!(
         "Hensel construction to order {} over {}\n",
         args.order,

@@ -18,6 +18,7 @@ use crate::domain::{
     Magnitude, MpfrField, NumericField, RationalField, ZeroTest,
 };
 use crate::domain::{FieldSpec, SquareRoots};
+use crate::encode::json::{self, Envelope, JsonField};
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, parse_exact};
 use serde_json::{Value, json};
@@ -154,7 +155,7 @@ fn needed_degree<F: SquareRoots + NumericField>(s: &HenselSeries<F>, order: usiz
         .unwrap_or(0)
 }
 
-fn run<F: SquareRoots + ConvertExact>(
+fn run<F: SquareRoots + ConvertExact + JsonField>(
     field: &F,
     f: &MultiPoly<RationalField>,
     args: &HenselSeriesInput,
@@ -222,7 +223,7 @@ fn run<F: SquareRoots + ConvertExact>(
             }
             degree = need;
         }
-        cluster = json!({"multiplicity": m, "lift_degree": degree, "factor": factor.to_string()});
+        cluster = json!({"multiplicity": m, "lift_degree": degree, "factor": json::poly(&factor)});
         factor
     };
     let s = hensel_series(&target, x, &params, args.order)?;
@@ -241,7 +242,7 @@ fn run<F: SquareRoots + ConvertExact>(
                 "slope": frac(e.slope.0, e.slope.1),
                 "from": [e.right.0, e.right.1.to_string()],
                 "to": [e.left.0, e.left.1.to_string()],
-                "newton_polynomial": e.polynomial.to_string(),
+                "newton_polynomial": json::poly(&e.polynomial),
             })
         })
         .collect();
@@ -290,8 +291,8 @@ fn run<F: SquareRoots + ConvertExact>(
                 json!({
                     "k": t.k,
                     "degree": frac(t.degree.0, t.degree.1),
-                    "numerator": t.numerator.to_string(),
-                    "denominator": t.denominator.to_string(),
+                    "numerator": json::poly(&t.numerator),
+                    "denominator": json::poly(&t.denominator),
                 })
             })
             .collect();
@@ -333,21 +334,20 @@ fn run<F: SquareRoots + ConvertExact>(
                 "edge {}: factor {} not expanded: {}\n",
                 u.edge, u.factor, u.reason
             ));
-            json!({"edge": u.edge, "factor": u.factor.to_string(), "reason": u.reason})
+            json!({"edge": u.edge, "factor": json::poly(&u.factor), "reason": u.reason})
         })
         .collect();
-    let json = json!({
-        "field": field.name(),
+    let json = Envelope::new("hensel-series", &args.field).wrap(json!({
         "var": x,
         "params": args.params,
         "order": args.order,
         "cluster": cluster,
         "newton_polygon": polygon,
-        "newton_polynomial": s.polygon.edges.first().map(|e| e.polynomial.to_string()),
+        "newton_polynomial": s.polygon.edges.first().map(|e| json::poly(&e.polynomial)),
         "edges": edges,
         "zero_roots": s.polygon.zero_roots,
         "branches": branches,
         "unresolved": unresolved,
-    });
+    }));
     Ok((text, json))
 }

@@ -5,8 +5,10 @@
 //!
 //! # Conventions
 //!
-//! * `--json` prints exactly one JSON object on stdout; numbers that may exceed f64 are
-//!   strings. Without it, text.
+//! * `--json` prints exactly one JSON object on stdout, of schema `hensel-lab/1`
+//!   (`docs/json.md`): the envelope `schema`, `command`, `field`, `precision_bits`
+//!   ([`crate::encode::json::Envelope`], checked by [`output::json_document`]), every number a
+//!   string, polynomials as `{vars, terms, text}`. Without it, text.
 //! * The polynomial input is the positional `EXPR` or `--file F`; `-` in either place reads
 //!   stdin. `--aircraft [FILE]` uses an aircraft (without FILE the paper's, embedded) with
 //!   `--constants paper|derived`; `--field FIELD` chooses the field wherever one applies, with

@@ -1,7 +1,9 @@
 //! `hensel-lab model` and `hensel-lab charpoly`.
 
-use super::{AircraftArgs, OutputArgs};
+use super::{AircraftArgs, FieldSpec, OutputArgs};
 use crate::domain::{RationalField, Ring};
+use crate::encode::json::{self, Envelope};
+use crate::encode::number::float_full;
 use crate::error::Result;
 use crate::matrix::blocks::charpoly_by_blocks;
 use crate::matrix::parse_matrix;
@@ -59,7 +61,6 @@ pub fn model_command(args: &ModelArgs) -> Result<(String, Value)> {
     let a = args.aircraft.load()?;
     let (set, symbolic) = (args.aircraft.constant_set(), args.symbolic);
     let m = build_model(&a, set, symbolic)?;
-    let ring = m.a.ring();
     let constants: Vec<Value> = CONSTANT_NAMES
         .iter()
         .enumerate()
@@ -75,15 +76,15 @@ pub fn model_command(args: &ModelArgs) -> Result<(String, Value)> {
             })
         })
         .collect();
-    let rows: Vec<Vec<String>> = (0..9)
-        .map(|i| (0..9).map(|j| ring.to_string(m.a.get(i, j))).collect())
+    let rows: Vec<Vec<Value>> = (0..9)
+        .map(|i| (0..9).map(|j| json::poly(m.a.get(i, j))).collect())
         .collect();
-    let b: Vec<String> = m.b.iter().map(|p| p.to_string()).collect();
+    let b: Vec<Value> = m.b.iter().map(json::poly).collect();
     let intermediates: Vec<Value> = m
         .derived
         .intermediates
         .iter()
-        .map(|(n, v, d)| json!({"name": n, "value": v.to_string_radix(10, Some(15)), "description": d}))
+        .map(|(n, v, d)| json!({"name": n, "value": float_full(v), "description": d}))
         .collect();
     let b_constants: Vec<Value> = m
         .derived
@@ -91,7 +92,7 @@ pub fn model_command(args: &ModelArgs) -> Result<(String, Value)> {
         .iter()
         .map(|(n, v)| json!({"name": n, "value": v.to_string(), "decimal": decimal(v)}))
         .collect();
-    let value = json!({
+    let value = Envelope::new("model", &FieldSpec::Q).wrap(json!({
         "aircraft": m.aircraft,
         "constant_set": set.to_string(),
         "symbolic": symbolic,
@@ -101,7 +102,7 @@ pub fn model_command(args: &ModelArgs) -> Result<(String, Value)> {
         "states": STATE_NAMES,
         "matrix": rows,
         "b": b,
-    });
+    }));
     let mut text = String::new();
     let _ = writeln!(
         text,
@@ -238,7 +239,7 @@ pub fn charpoly_command(args: &CharpolyArgs) -> Result<(String, Value)> {
     for (name, states, p) in &blocks {
         let p = apply(p)?;
         factor_strings.push(p.to_string());
-        block_values.push(json!({"name": name, "states": states, "poly": p.to_string()}));
+        block_values.push(json!({"name": name, "states": states, "poly": json::poly(&p)}));
     }
     let used_vars: Vec<String> = poly
         .vars()
@@ -248,14 +249,14 @@ pub fn charpoly_command(args: &CharpolyArgs) -> Result<(String, Value)> {
         .filter(|(i, _)| poly.degree_in(*i).is_some_and(|d| d > 0))
         .map(|(_, n)| n.clone())
         .collect();
-    let value = json!({
+    let value = Envelope::new("charpoly", &FieldSpec::Q).wrap(json!({
         "definition": definition,
-        "poly": poly.to_string(),
-        "factors": factor_strings,
+        "poly": json::poly(&poly),
+        "factors": block_values.iter().map(|b| b["poly"].clone()).collect::<Vec<_>>(),
         "blocks": block_values,
         "vars": used_vars,
-        "at": at.iter().map(|(n, v)| json!({"name": n, "value": v.to_string()})).collect::<Vec<_>>(),
-    });
+        "at": at.iter().map(|(n, v)| json!({"name": n, "value": json::rational(v)})).collect::<Vec<_>>(),
+    }));
     let mut text = format!("{definition} = {poly}\n");
     for ((name, states, _), f) in blocks.iter().zip(&factor_strings) {
         let _ = writeln!(text, "{name} [{}]: {f}", states.join(", "));

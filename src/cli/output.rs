@@ -47,7 +47,7 @@ pub fn write_stderr(text: &str) {
 pub fn emit(result: Result<(String, serde_json::Value)>, output: OutputArgs) -> i32 {
     let printed = result.and_then(|(text, value)| {
         if output.json {
-            write_stdout(&value.to_string())
+            write_stdout(&json_document(&value)?)
         } else {
             write_stdout(&text)
         }
@@ -59,6 +59,17 @@ pub fn emit(result: Result<(String, serde_json::Value)>, output: OutputArgs) -> 
             exit_code(&e)
         }
     }
+}
+
+/// The text of a `--json` document: the value, which must carry the envelope of schema
+/// [`crate::encode::json::SCHEMA`] (built by [`crate::encode::json::Envelope::wrap`]).
+///
+/// # Errors
+/// [`Error::Internal`] when a command returned a document without its envelope (a bug: every
+/// command wraps its body).
+pub fn json_document(value: &serde_json::Value) -> Result<String> {
+    crate::encode::json::check_envelope(value).map_err(Error::internal)?;
+    Ok(value.to_string())
 }
 
 /// Prints a command-line parse error (or `--help` / `--version`, which clap reports as

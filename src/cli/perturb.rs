@@ -1,19 +1,21 @@
 //! `hensel-lab perturb`: eigenvalue (and eigenvector) perturbation series of the aircraft
 //! matrix, (4.6)–(4.12) with the corrected recurrence.
 
-use super::{AircraftArgs, OutputArgs, PrecisionArgs};
+use super::{AircraftArgs, FieldSpec, OutputArgs, PrecisionArgs};
 use crate::algorithms::perturbation::{EigenSeries, eigen_perturbation, split_low_high};
 use crate::algorithms::roots::{RootOptions, roots_exact_with};
 use crate::domain::{
     ComplexField, ComplexMpfrField, ConvertExact, MpfrField, NumericField, NumericRing,
     RationalField,
 };
+use crate::encode::json::{self, Envelope, JsonField};
+use crate::encode::number::float_full;
 use crate::error::{Error, Result};
 use crate::matrix::Matrix;
 use crate::matrix::charpoly::charpoly_berkowitz;
 use crate::model::build_model;
 use crate::model::control::PARAMETERS;
-use crate::poly::{MultiPoly, MultiPolyRing, display_monomial};
+use crate::poly::MultiPolyRing;
 use crate::poly::{parse_assignments, substitute_values};
 use serde_json::{Value, json};
 
@@ -44,32 +46,19 @@ pub struct PerturbArgs {
 /// The working precision of `perturb` when `--prec` is not given.
 pub const DEFAULT_PREC: u32 = 256;
 
-fn terms_json<F: NumericRing>(p: &MultiPoly<F>) -> Vec<Value> {
-    let names = p.vars().names().to_vec();
-    p.terms()
-        .rev()
-        .map(|(e, c)| json!({"monomial": display_monomial(&names, e), "coeff": p.ring().to_string(c)}))
-        .collect()
-}
-
-fn series_json<F: NumericField>(s: &EigenSeries<F>, vectors: bool) -> Value {
+fn series_json<F: NumericField + JsonField>(s: &EigenSeries<F>, vectors: bool) -> Value {
     let mut v = json!({
-        "eigenvalue_series": terms_json(&s.eigenvalue()),
-        "condition": s.condition.to_string(),
+        "eigenvalue_series": json::poly(&s.eigenvalue()),
+        "condition": json::measure(s.condition),
         "normalisation_index": s.normalisation_index + 1,
     });
     if vectors {
-        v["eigenvector_series"] = Value::Array(
-            s.eigenvector()
-                .iter()
-                .map(|p| Value::Array(terms_json(p)))
-                .collect(),
-        );
+        v["eigenvector_series"] = Value::Array(s.eigenvector().iter().map(json::poly).collect());
     }
     v
 }
 
-fn run_in<F: ConvertExact>(
+fn run_in<F: ConvertExact + JsonField>(
     field: &F,
     low: &Matrix<RationalField>,
     high: &Matrix<MultiPolyRing<RationalField>>,
@@ -131,7 +120,7 @@ pub fn perturb_command(args: &PerturbArgs) -> Result<(String, Value)> {
     let eig = roots_exact_with(&cp, &RootOptions::new(digits.clamp(15, 300)))?;
     let mut out = Vec::new();
     for r in &eig.roots {
-        let zeta_json = json!({"re": r.re.to_string_radix(10, Some(20)), "im": r.im.to_string_radix(10, Some(20)), "multiplicity": r.multiplicity});
+        let zeta_json = json!({"re": float_full(&r.re), "im": float_full(&r.im), "multiplicity": r.multiplicity});
         if r.multiplicity > 1 {
             out.push(json!({"zeta": zeta_json, "skipped": "not a simple eigenvalue: no Taylor series (use the Hensel construction)"}));
             continue;
@@ -162,14 +151,13 @@ pub fn perturb_command(args: &PerturbArgs) -> Result<(String, Value)> {
         v["zeta"] = zeta_json;
         out.push(v);
     }
-    let value = json!({
-        "at": at.iter().map(|(n, v)| json!({"name": n, "value": v.to_string()})).collect::<Vec<_>>(),
+    let value = Envelope::new("perturb", &FieldSpec::Mpfr(prec)).wrap(json!({
+        "at": at.iter().map(|(n, v)| json!({"name": n, "value": json::rational(v)})).collect::<Vec<_>>(),
         "params": params,
         "order": args.order,
-        "precision_bits": prec,
         "method": "corrected recurrence (4.12) with the lambda^(k) v^(0) term; A_low = A(params = 0)",
         "eigenvalues": out,
-    });
+    }));
     let mut text = format!(
         "eigenvalue series in ({}) to order {} ({} bits)\n",
         params.join(", "),
@@ -186,13 +174,8 @@ pub fn perturb_command(args: &PerturbArgs) -> Result<(String, Value)> {
             text += &format!("  {s}\n");
             continue;
         }
-        for t in e["eigenvalue_series"].as_array().into_iter().flatten() {
-            let m = t["monomial"].as_str().unwrap_or("");
-            text += &format!(
-                "  {:>20}  {}\n",
-                if m.is_empty() { "1" } else { m },
-                t["coeff"].as_str().unwrap_or("")
-            );
+        for (m, c) in json::terms_text(&e["eigenvalue_series"]) {
+            text += &format!("  {m:>20}  {c}\n");
         }
     }
     Ok((text.trim_end().to_string(), value))

@@ -3,6 +3,8 @@
 
 use super::OutputArgs;
 use super::output::Progress;
+use crate::domain::FieldSpec;
+use crate::encode::json::Envelope;
 use crate::error::{Error, Result};
 use crate::study::{reproduce, studies};
 use serde_json::{Value, json};
@@ -62,6 +64,8 @@ pub fn reproduce_command(args: &ReproduceArgs) -> Result<(String, Value)> {
         args.out.display(),
         progress.elapsed()
     );
-    let value = json!({"items": items, "out": args.out.display().to_string()});
+    // the report spans several fields: the envelope names the exact one of the paper's data
+    let value = Envelope::new("reproduce", &FieldSpec::Q)
+        .wrap(json!({"items": items, "out": args.out.display().to_string()}));
     Ok((text, value))
 }

@@ -5,6 +5,7 @@ use crate::algorithms::roots::{
     RootKind, RootOptions, RootSet, roots_exact_complex_with, roots_f64,
 };
 use crate::domain::{F64Field, FieldSpec, RationalField};
+use crate::encode::json::Envelope;
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, parse_exact};
 use rug::Rational;
@@ -142,15 +143,19 @@ pub fn roots_command(args: &RootsArgs) -> Result<(String, Value)> {
             })
         })
         .collect();
-    let value = json!({
+    let field = if f64_mode {
+        FieldSpec::F64
+    } else {
+        FieldSpec::Mpfr(set.precision_bits)
+    };
+    let value = Envelope::new("roots", &field).wrap(json!({
         "var": var,
         "degree": set.count(),
-        "precision_bits": set.precision_bits,
         "target_digits": set.target_digits,
         "all_certified": set.all_certified(),
         "method": mode,
         "roots": roots,
-    });
+    }));
     let mut text = format!(
         "{} roots of degree-{} polynomial in {var} ({} bits):\n",
         set.roots.len(),

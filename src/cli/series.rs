@@ -12,8 +12,10 @@ use crate::domain::{
     BallF64Field, BallMpfrField, ComplexF64Field, ComplexField, ComplexMpfrField, ConvertExact,
     F64Field, Magnitude, MpfrField, NumericRing, RationalField, RealField, Ring,
 };
+use crate::encode::json::{self, Envelope, JsonField};
+use crate::encode::number::float_full;
 use crate::error::{Error, Result};
-use crate::poly::{DensePoly, MultiPoly, ParseOptions, display_monomial, parse_with};
+use crate::poly::{DensePoly, MultiPoly, ParseOptions, parse_with};
 use crate::poly::{parse_assignments, substitute_values};
 use rug::{Float, Rational};
 use serde_json::{Value, json};
@@ -276,7 +278,7 @@ pub fn series_report(args: &SeriesInput) -> Result<(String, Value)> {
         )));
     }
     let is_real = chosen.is_real;
-    let mut out = match (args.field, is_real) {
+    let (mut out, field_used) = match (args.field, is_real) {
         (FieldSpec::Q, true) => {
             let (re, im) = &args.root;
             if *im.numer() != 0 || !RationalField.is_zero(&g0.eval(re)) {
@@ -365,9 +367,9 @@ pub fn series_report(args: &SeriesInput) -> Result<(String, Value)> {
         )? {
             coll.push(json!({
                 "direction": c.direction.iter().map(|q| q.to_string()).collect::<Vec<_>>(),
-                "s": {"re": c.s.re.to_string_radix(10, Some(12)), "im": c.s.im.to_string_radix(10, Some(12)), "radius": c.s.radius.to_string()},
-                "distance": format!("{:.6e}", c.distance),
-                "colliding_root": {"re": format!("{:.6e}", c.root.0.to_f64()), "im": format!("{:.6e}", c.root.1.to_f64())},
+                "s": {"re": float_full(&c.s.re), "im": float_full(&c.s.im), "radius": json::measure(c.s.radius)},
+                "distance": json::measure(Magnitude::from_f64(c.distance)),
+                "colliding_root": json::complex(float_full(&c.root.0), float_full(&c.root.1)),
                 "involves_root": c.involves_root,
                 "kind": match c.kind { CollisionKind::BranchPoint => "branch_point", CollisionKind::Crossing => "crossing" },
                 "multiplicity_in_discriminant": c.multiplicity,
@@ -385,12 +387,13 @@ pub fn series_report(args: &SeriesInput) -> Result<(String, Value)> {
             })
             .fold(f64::INFINITY, f64::min);
         out["radius_bound_from_branch_points"] = if bound.is_finite() {
-            json!(format!("{bound:.6e}"))
+            json::measure(Magnitude::from_f64(bound))
         } else {
             Value::Null
         };
     }
     out["nearest_collisions"] = Value::Array(coll);
+    let out = field_used.wrap(out);
     let text = render_text(&out);
     Ok((text, out))
 }
@@ -401,12 +404,12 @@ fn distance(re: &Float, im: &Float, tr: &Float, ti: &Float) -> f64 {
     dr.hypot(di)
 }
 
-fn run<F: ConvertExact>(
+fn run<F: ConvertExact + JsonField>(
     field: &F,
     args: &SeriesInput,
     params: &[&str],
     root: F::Element,
-) -> Result<Value> {
+) -> Result<(Value, Envelope)> {
     let f = args.poly.change_field(field)?;
     let point: Vec<F::Element> = args.point.iter().map(|q| field.from_rational(q)).collect();
     let t = std::time::Instant::now();
@@ -419,12 +422,6 @@ fn run<F: ConvertExact>(
         .sub(&lifting.series.to_poly())
         .norm_max();
     let poly = newton.series.to_poly();
-    let names: Vec<String> = poly.vars().names().to_vec();
-    let terms: Vec<Value> = poly
-        .terms()
-        .rev()
-        .map(|(e, c)| json!({"monomial": display_monomial(&names, e), "degree": e.iter().sum::<u32>(), "coeff": field.to_string(c)}))
-        .collect();
     let norms = degree_norms(&newton.series);
     let l1: Vec<Magnitude> = norms.iter().map(|n| n.1).collect();
     let radius = radius_estimate(&l1);
@@ -438,34 +435,32 @@ fn run<F: ConvertExact>(
         let v: Vec<F::Element> = d.iter().map(|q| field.from_rational(q)).collect();
         along.push(json!({
             "direction": d.iter().map(|q| q.to_string()).collect::<Vec<_>>(),
-            "radius_estimate": radius_along(&newton.series, &v)?.map(|r| format!("{r:.6e}")),
+            "radius_estimate": radius_along(&newton.series, &v)?.map(|r| json::measure(Magnitude::from_f64(r))),
         }));
     }
     let mut value = json!({
-        "field": field.name(),
-        "precision_bits": args.field.precision_bits(),
-        "root": field.to_string(&newton.root),
-        "derivative_at_root": field.to_string(&newton.derivative),
+        "root": field.encode(&newton.root),
+        "derivative_at_root": field.encode(&newton.derivative),
         "params": params,
         "point": args.point.iter().map(|q| q.to_string()).collect::<Vec<_>>(),
         "order": args.order,
-        "terms": terms,
-        "degree_norms": norms.iter().map(|n| n.0.to_string()).collect::<Vec<_>>(),
-        "degree_norms_l1": norms.iter().map(|n| n.1.to_string()).collect::<Vec<_>>(),
-        "radius_estimate": radius.map(|r| format!("{r:.6e}")),
+        "series": json::poly(&poly),
+        "degree_norms": norms.iter().map(|n| json::measure(n.0)).collect::<Vec<_>>(),
+        "degree_norms_l1": norms.iter().map(|n| json::measure(n.1)).collect::<Vec<_>>(),
+        "radius_estimate": radius.map(|r| json::measure(Magnitude::from_f64(r))),
         "radius_along": along,
         "method": "Newton iteration on truncated power series (order doubling)",
-        "cross_check": {"method": "term-by-term lifting", "max_difference": diff.to_string()},
-        "newton_time_seconds": elapsed.as_secs_f64(),
+        "cross_check": {"method": "term-by-term lifting", "max_difference": json::measure(diff)},
+        "newton_time_seconds": json::float64(elapsed.as_secs_f64()),
     });
     if let Some(at) = &args.verdict_at {
         value["verdict"] = verdict(field, args, params, &newton.series, at)?;
     }
-    Ok(value)
+    Ok((value, Envelope::for_ring("series", field)))
 }
 
 /// Convergence verdict at `u*`: partial sums against the true root there.
-fn verdict<F: ConvertExact>(
+fn verdict<F: ConvertExact + JsonField>(
     field: &F,
     args: &SeriesInput,
     params: &[&str],
@@ -536,10 +531,10 @@ fn verdict<F: ConvertExact>(
     Ok(json!({
         "at": at.iter().map(|q| q.to_string()).collect::<Vec<_>>(),
         "verdict": verdict,
-        "term_ratio": ratio.map(|q| format!("{q:.4}")),
-        "term_sizes": term_sizes.iter().map(|m| m.to_string()).collect::<Vec<_>>(),
-        "true_root": truth.as_ref().ok().map(|z| field.to_string(z)),
-        "errors_of_partial_sums": errors.map(|e| e.iter().map(|m| m.to_string()).collect::<Vec<_>>()),
+        "term_ratio": ratio.map(|q| json::measure(Magnitude::from_f64(q))),
+        "term_sizes": term_sizes.iter().map(|&m| json::measure(m)).collect::<Vec<_>>(),
+        "true_root": truth.as_ref().ok().map(|z| field.encode(z)),
+        "errors_of_partial_sums": errors.map(|e| e.iter().map(|&m| json::measure(m)).collect::<Vec<_>>()),
         "rule": "converges: terms shrink (geometric ratio over the upper half of the degrees < 0.9) and the partial sums approach the true root; diverges: ratio > 1.1; otherwise undecided",
     }))
 }
@@ -547,17 +542,12 @@ fn verdict<F: ConvertExact>(
 fn render_text(v: &Value) -> String {
     let mut s = format!(
         "root {} ({}), order {}\n",
-        v["root"].as_str().unwrap_or(""),
+        json::element_text(&v["root"]),
         v["field"].as_str().unwrap_or(""),
         v["order"]
     );
-    for t in v["terms"].as_array().into_iter().flatten() {
-        let m = t["monomial"].as_str().unwrap_or("");
-        s += &format!(
-            "  {:>24}  {}\n",
-            if m.is_empty() { "1" } else { m },
-            t["coeff"].as_str().unwrap_or("")
-        );
+    for (m, c) in json::terms_text(&v["series"]) {
+        s += &format!("  {m:>24}  {c}\n");
     }
     s += &format!("radius estimate (l1 norms): {}\n", v["radius_estimate"]);
     for a in v["radius_along"].as_array().into_iter().flatten() {

@@ -24,6 +24,7 @@ use crate::domain::{
     BallF64Field, BallMpfrField, F64Field, FieldSpec, Magnitude, MpfrField, NumericRing,
     RationalField, RealField, Ring, ZeroTest,
 };
+use crate::encode::json::{self, Envelope, JsonField};
 use crate::error::{Error, Result};
 use crate::poly::substitute_values;
 use crate::poly::{DensePoly, MultiPoly, parse_exact};
@@ -274,7 +275,7 @@ fn exact_sqf(p: &DensePoly<RationalField>, var: &str) -> Result<(String, Value)>
     let lead = p.leading();
     let list: Vec<Value> = factors
         .iter()
-        .map(|(f, m)| json!({"multiplicity": m, "poly": f.display(var).to_string()}))
+        .map(|(f, m)| json!({"multiplicity": m, "poly": json::dense_poly(f, var)}))
         .collect();
     let mut text = String::new();
     let lead_s = RationalField.to_string(&lead);
@@ -292,14 +293,14 @@ fn exact_sqf(p: &DensePoly<RationalField>, var: &str) -> Result<(String, Value)>
         parts.push(if *m == 1 { base } else { format!("{base}^{m}") });
     }
     text += &parts.join(" * ");
-    let value = json!({
+    let value = Envelope::new("sqf", &FieldSpec::Q).wrap(json!({
         "var": var,
         "degree": p.degree().unwrap_or(0),
-        "leading": lead_s,
+        "leading": json::rational(&lead),
         "exact": true,
         "method": "Yun's algorithm over Z with modular GCDs",
         "factors": list,
-    });
+    }));
     Ok((text, value))
 }
 
@@ -342,24 +343,6 @@ fn tidy(s: &str) -> String {
     }
 }
 
-fn centre_string<F: RealField>(field: &F, c: &Centre<F>, bits: u32) -> String {
-    if field.is_zero(&c.im) {
-        num(field, &c.re, bits)
-    } else if field.sign(&c.im) < 0 {
-        format!(
-            "{} - {}*I",
-            num(field, &c.re, bits),
-            num(field, &field.neg(&c.im), bits)
-        )
-    } else {
-        format!(
-            "{} + {}*I",
-            num(field, &c.re, bits),
-            num(field, &c.im, bits)
-        )
-    }
-}
-
 /// A polynomial with decimal coefficients at `bits` bits.
 fn poly_string<F: RealField>(p: &DensePoly<F>, var: &str, bits: u32) -> String {
     let field = p.ring();
@@ -397,14 +380,16 @@ fn tidy_poly(s: &str) -> String {
         .join(" ")
 }
 
-fn structure_json<F: RealField>(s: &SqfStructure<F>, var: &str, bits: u32) -> Value {
+fn structure_json<F: RealField + JsonField>(s: &SqfStructure<F>, var: &str) -> Value {
     let field = s.cofactor.ring();
-    let centres = |v: &[Centre<F>]| -> Vec<String> {
-        v.iter().map(|c| centre_string(field, c, bits)).collect()
+    let centres = |v: &[Centre<F>]| -> Vec<Value> {
+        v.iter()
+            .map(|c| json!({"re": field.encode(&c.re), "im": field.encode(&c.im)}))
+            .collect()
     };
     let factors = |v: &[(DensePoly<F>, usize)], name: &str| -> Vec<Value> {
         v.iter()
-            .map(|(f, j)| json!({"multiplicity": j, "poly": poly_string(f, name, bits)}))
+            .map(|(f, j)| json!({"multiplicity": j, "poly": json::dense_poly(f, name)}))
             .collect()
     };
     json!({
@@ -412,8 +397,8 @@ fn structure_json<F: RealField>(s: &SqfStructure<F>, var: &str, bits: u32) -> Va
         "structure": s.structure,
         "centres": centres(&s.centres),
         "centres_scaled": centres(&s.centres_scaled),
-        "cofactor": poly_string(&s.cofactor, var, bits),
-        "cofactor_scaled": poly_string(&s.cofactor_scaled, "X", bits),
+        "cofactor": json::dense_poly(&s.cofactor, var),
+        "cofactor_scaled": json::dense_poly(&s.cofactor_scaled, "X"),
         "tolerance_remainder": s.tolerance_remainder.to_string(),
         "from_paper_method": s.from_paper_method,
         "backward_error": s.backward_error.to_string(),
@@ -425,7 +410,7 @@ fn structure_json<F: RealField>(s: &SqfStructure<F>, var: &str, bits: u32) -> Va
     })
 }
 
-fn ladder_output<F: RealField>(
+fn ladder_output<F: RealField + JsonField>(
     ladder: &ApproxSqf<F>,
     var: &str,
     field_name: &str,
@@ -435,26 +420,24 @@ fn ladder_output<F: RealField>(
     let structures: Vec<Value> = ladder
         .structures
         .iter()
-        .map(|s| structure_json(s, var, bits))
+        .map(|s| structure_json(s, var))
         .collect();
     let scale = num(field, &ladder.scale, bits);
-    let value = json!({
+    let value = Envelope::for_ring("sqf", field).wrap(json!({
         "var": var,
-        "field": field_name,
-        "precision_bits": ladder.precision_bits,
         "degree": ladder.working.degree().unwrap_or(0),
         "scaled": ladder.scaled,
-        "scale": scale,
+        "scale": field.encode(&ladder.scale),
         "scale_convention": "P(X) = s^n C(X/s), C = p/lc(p), X = s*x",
-        "leading": num(field, &ladder.leading, bits),
-        "working": poly_string(&ladder.working, "X", bits),
+        "leading": field.encode(&ladder.leading),
+        "working": json::dense_poly(&ladder.working, "X"),
         "tolerance": ladder.tolerance.to_string(),
         "weights": weights_name(ladder.weights),
         "norm": ladder.weights.name(),
         "rounding_floor": ladder.rounding_floor.to_string(),
         "candidates": ladder.candidates,
         "structures": structures,
-    });
+    }));
     let mut text = format!(
         "approximate square-free decompositions of a degree-{} polynomial in {var} ({field_name}), tolerance {}, {} weights{}\n",
         ladder.working.degree().unwrap_or(0),
@@ -542,31 +525,30 @@ pub fn gcd_command(args: &GcdArgs) -> Result<(String, Value)> {
         .with_tolerance(tol)
         .with_weights(weights);
     let field = args.field.field_or(FieldSpec::Q);
-    let name = field.to_string();
     match field {
         FieldSpec::Q => {
             let r = approx_gcd(&pa, &pb, &opts)?;
-            Ok(gcd_output(&r, &var, &name, 128, weights))
+            Ok(gcd_output(&r, &var, 128, weights))
         }
         FieldSpec::F64 => {
             let f = F64Field;
             let r = approx_gcd(&pa.change_field(&f)?, &pb.change_field(&f)?, &opts)?;
-            Ok(gcd_output(&r, &var, &name, 53, weights))
+            Ok(gcd_output(&r, &var, 53, weights))
         }
         FieldSpec::Mpfr(bits) => {
             let f = MpfrField::try_new(bits)?;
             let r = approx_gcd(&pa.change_field(&f)?, &pb.change_field(&f)?, &opts)?;
-            Ok(gcd_output(&r, &var, &name, bits, weights))
+            Ok(gcd_output(&r, &var, bits, weights))
         }
         FieldSpec::BallMpfr(bits) => {
             let f = BallMpfrField::try_new(bits)?;
             let r = approx_gcd(&pa.change_field(&f)?, &pb.change_field(&f)?, &opts)?;
-            Ok(gcd_output(&r, &var, &name, bits, weights))
+            Ok(gcd_output(&r, &var, bits, weights))
         }
         FieldSpec::BallF64 => {
             let f = BallF64Field;
             let r = approx_gcd(&pa.change_field(&f)?, &pb.change_field(&f)?, &opts)?;
-            Ok(gcd_output(&r, &var, &name, 53, weights))
+            Ok(gcd_output(&r, &var, 53, weights))
         }
         other => Err(Error::invalid(format!(
             "gcd --tol runs over q, f64, mpfr:BITS, ball:BITS or ball-f64, not --field {other}"
@@ -617,21 +599,20 @@ fn exact_gcd(
         (a.exact_div(&g, &exact)?, b.exact_div(&g, &exact)?)
     };
     let degree = g.total_degree().unwrap_or(0);
-    let value = json!({
+    let value = Envelope::new("gcd", &FieldSpec::Q).wrap(json!({
         "exact": true,
-        "gcd": text,
+        "gcd": json::poly(&g),
         "total_degree": degree,
-        "cofactors": [ca.to_string(), cb.to_string()],
+        "cofactors": [json::poly(&ca), json::poly(&cb)],
         "normalisation": "leading coefficient (graded lexicographic order) 1",
         "method": method,
-    });
+    }));
     Ok((text, value))
 }
 
-fn gcd_output<F: RealField>(
+fn gcd_output<F: RealField + JsonField>(
     r: &ApproxGcd<F>,
     var: &str,
-    field_name: &str,
     bits: u32,
     weights: Weights,
 ) -> (String, Value) {
@@ -647,14 +628,12 @@ fn gcd_output<F: RealField>(
         })
         .collect();
     let gcd = poly_string(&r.gcd, var, bits);
-    let value = json!({
+    let value = Envelope::for_ring("gcd", r.gcd.ring()).wrap(json!({
         "exact": false,
-        "field": field_name,
-        "precision_bits": r.precision_bits,
-        "gcd": gcd,
+        "gcd": json::dense_poly(&r.gcd, var),
         "degree": r.degree,
-        "cofactors": [poly_string(&r.cofactors.0, var, bits), poly_string(&r.cofactors.1, var, bits)],
-        "perturbed": [poly_string(&r.perturbed.0, var, bits), poly_string(&r.perturbed.1, var, bits)],
+        "cofactors": [json::dense_poly(&r.cofactors.0, var), json::dense_poly(&r.cofactors.1, var)],
+        "perturbed": [json::dense_poly(&r.perturbed.0, var), json::dense_poly(&r.perturbed.1, var)],
         "backward_error": r.backward_error.to_string(),
         "backward_errors": [r.backward_errors.0.to_string(), r.backward_errors.1.to_string()],
         "condition": r.condition.to_string(),
@@ -664,7 +643,7 @@ fn gcd_output<F: RealField>(
         "norm": weights.name(),
         "attempts": attempts,
         "iterations": r.iterations,
-    });
+    }));
     let text = format!(
         "{gcd}\n  degree {}, backward error {} (A: {}, B: {}), condition {}, tolerance {} ({})",
         r.degree,

@@ -2,8 +2,9 @@
 //! and problem A.
 
 use super::series::{assignments, fixed_values, values_in_order};
-use super::{AircraftArgs, OutputArgs, PolySourceArgs, parse_number, read_input};
+use super::{AircraftArgs, FieldSpec, OutputArgs, PolySourceArgs, parse_number, read_input};
 use crate::domain::RationalField;
+use crate::encode::json::Envelope;
 use crate::error::{Error, Result};
 use crate::matrix::Matrix;
 use crate::model::{Aircraft, ConstantSet, build_model, model_charpoly};
@@ -436,7 +437,9 @@ pub fn cancellation_report(args: &CancellationInput) -> Result<(String, Value)> 
         write_atomically(path, &ladder.to_csv(), args.force)?;
         text += &format!("\nper-coefficient CSV written to {}\n", path.display());
     }
-    Ok((text, to_json(&ladder)?))
+    // a ladder runs over several fields: the envelope names the exact input's, each rung its own
+    let doc = Envelope::new("study cancellation", &FieldSpec::Q).wrap(to_json(&ladder)?);
+    Ok((text, doc))
 }
 
 /// A report as JSON (our types always serialise: a failure is a bug).
@@ -450,5 +453,6 @@ fn to_json<T: serde::Serialize>(value: &T) -> Result<Value> {
 /// Only for internal failures (fixed inputs).
 pub fn problem_a_command() -> Result<(String, Value)> {
     let a = crate::study::problem_a::problem_a()?;
-    Ok((crate::study::studies::render_problem_a(&a), to_json(&a)?))
+    let doc = Envelope::new("study problem-a", &FieldSpec::Q).wrap(to_json(&a)?);
+    Ok((crate::study::studies::render_problem_a(&a), doc))
 }

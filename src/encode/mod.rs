@@ -10,9 +10,13 @@
 //!   and at least [`number::MEASURE_DIGITS`] significant digits ([`number::measure`]);
 //! * a bound is rounded in the direction that keeps it a bound ([`number::Rounding`]).
 //!
+//! The JSON documents of `--json` are built from these spellings by [`json`] (schema
+//! `hensel-lab/1`).
+//!
 //! Decimal strings are in one scientific form, `[-]d[.ddd]e[-]N` (or `0`, `inf`, `-inf`,
 //! `nan`), which Python's `float`, `fractions.Fraction`, `decimal.Decimal` and `mpmath.mpf`
 //! all read.
 
 pub mod certified;
+pub mod json;
 pub mod number;

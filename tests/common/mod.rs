@@ -104,7 +104,14 @@ pub fn assert_paper_decompositions(structures: &[serde_json::Value]) {
             .find(|x| x["multiplicities"][0] == m)
             .unwrap_or_else(|| panic!("no {m}-fold structure"));
         assert_eq!(d["tolerance_remainder"], tol);
-        let c: f64 = d["centres_scaled"][0].as_str().unwrap().parse().unwrap();
+        // a centre is {re, im}; a part is a number string or, over balls, {mid, rad}
+        let re = &d["centres_scaled"][0]["re"];
+        let text = re.as_str().or(re["mid"].as_str()).unwrap();
+        // exact over q (p/q), a decimal string otherwise
+        let c: f64 = match text.parse::<rug::Rational>() {
+            Ok(q) => q.to_f64(),
+            Err(_) => text.parse().unwrap(),
+        };
         assert!((c - centre).abs() <= slack, "{m}: centre {c} vs {centre}");
     }
 }
