@@ -38,7 +38,7 @@ use serde_json::{Map, Value, json};
 /// The schema name and version every document carries in its `schema` field.
 pub const SCHEMA: &str = "hensel-lab/1";
 
-/// The four keys of the envelope, in the order they are documented.
+/// The four keys of the envelope.
 pub const ENVELOPE_KEYS: [&str; 4] = ["schema", "command", "field", "precision_bits"];
 
 /// The canonical order of a polynomial's terms, as documented: total degree descending, then
@@ -82,8 +82,8 @@ impl Envelope {
         }
     }
 
-    /// Puts the envelope on a command's body: the four envelope keys first, then the body's
-    /// own keys. A body key that is an envelope key is replaced by the envelope's value; a
+    /// Puts the envelope on a command's body: the four envelope keys and the body's own
+    /// keys in one object. A body key that is an envelope key is replaced by the envelope's value; a
     /// body that is not an object becomes `{"result": body}`.
     pub fn wrap(&self, body: Value) -> Value {
         let mut out = Map::new();
@@ -315,7 +315,7 @@ mod tests {
     }
 
     #[test]
-    fn envelope_comes_first_and_overrides_the_body() {
+    fn envelope_overrides_the_body() {
         let e = Envelope::new("series", &FieldSpec::Mpfr(200));
         let doc = e.wrap(json!({"field": "old", "precision_bits": 7, "order": 3}));
         let keys: Vec<&String> = doc.as_object().unwrap().keys().collect();
