@@ -203,7 +203,8 @@ fn univariate(
 /// };
 /// let (_, json) = sqf_report(&args).unwrap();
 /// assert_eq!(json["factors"][0]["multiplicity"], 1);
-/// assert_eq!(json["factors"][0]["poly"], "x + 2");
+/// assert_eq!(json["factors"][0]["poly"]["text"], "x + 2");
+/// assert_eq!(json["schema"], "hensel-lab/1");
 /// assert_eq!(json["factors"][1]["multiplicity"], 3);
 /// assert_eq!(json["leading"], "3");
 /// ```
