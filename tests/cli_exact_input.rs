@@ -29,14 +29,14 @@ fn assert_refused_naming(args: &[&str], option: &str, text: &str) {
     );
 }
 
-/// The coefficient of `monomial` in `series --json` output.
-fn coeff<'a>(v: &'a Value, monomial: &str) -> &'a str {
-    v["terms"]
+/// The coefficient of `u^k` in the series of `series --json` output (one parameter `u`).
+fn coeff(v: &Value, k: u64) -> &str {
+    v["series"]["terms"]
         .as_array()
         .unwrap()
         .iter()
-        .find(|t| t["monomial"] == monomial)
-        .unwrap_or_else(|| panic!("no term {monomial} in {v}"))["coeff"]
+        .find(|t| t["exp"] == serde_json::json!([k]))
+        .unwrap_or_else(|| panic!("no term u^{k} in {v}"))["coeff"]
         .as_str()
         .unwrap()
 }
@@ -64,9 +64,9 @@ fn series_over_q_takes_the_exact_root_two_thirds() {
         "--json",
     ]);
     assert_eq!(v["root"], "2/3");
-    assert_eq!(coeff(&v, ""), "2/3");
-    assert_eq!(coeff(&v, "u"), "-3/5");
-    assert_eq!(coeff(&v, "u^2"), "-27/125");
+    assert_eq!(coeff(&v, 0), "2/3");
+    assert_eq!(coeff(&v, 1), "-3/5");
+    assert_eq!(coeff(&v, 2), "-27/125");
 }
 
 #[test]
@@ -89,8 +89,8 @@ fn series_over_q_reads_a_decimal_root_as_the_exact_decimal() {
         "--json",
     ]);
     assert_eq!(v["root"], "1/10");
-    assert_eq!(coeff(&v, "u"), "10/9");
-    assert_eq!(coeff(&v, "u^2"), "1000/729");
+    assert_eq!(coeff(&v, 1), "10/9");
+    assert_eq!(coeff(&v, 2), "1000/729");
     // a decimal that is not the root is refused over q, not rounded to a nearby one
     let (code, err) = refused(&[
         "series",
@@ -152,7 +152,7 @@ fn at_values_are_exact_decimals_and_tiny_ones_survive() {
         .as_array()
         .unwrap()
         .iter()
-        .map(|f| f["poly"].as_str().unwrap())
+        .map(|f| f["poly"]["text"].as_str().unwrap())
         .collect();
     assert_eq!(factors, ["x + 1", "x - 1/10"]);
     // 1e-400 is exactly 1/10^400, far below the f64 range

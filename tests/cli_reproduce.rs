@@ -114,7 +114,7 @@ fn reproduce_writes_the_report() {
         assert_eq!(summary[s], n, "{s}");
     }
     assert_eq!(summary["stages"], ladders.len());
-    assert!(summary["seconds"].as_f64().unwrap() > 0.0);
+    assert!(summary["seconds"].as_str().unwrap().parse::<f64>().unwrap() > 0.0);
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
         md.contains("## Precision ladder")

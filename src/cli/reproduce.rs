@@ -3,6 +3,8 @@
 
 use super::OutputArgs;
 use super::output::{Progress, write_stderr};
+use crate::domain::FieldSpec;
+use crate::encode::json::Envelope;
 use crate::error::{Error, Result};
 use crate::safe_write::ReportDir;
 use crate::study::{reproduce, studies};
@@ -89,7 +91,9 @@ pub fn reproduce_command(args: &ReproduceArgs) -> Result<(String, Value)> {
         "misprint": count("misprint"),
         "differs": count("differs"),
         "stages": st.ladders.len(),
-        "seconds": progress.elapsed(),
+        "seconds": format!("{:.3}", progress.elapsed()),
     });
+    // the report spans several fields: the envelope names the exact one of the paper's data
+    let value = Envelope::new("reproduce", &FieldSpec::Q).wrap(value);
     Ok((text, value))
 }

@@ -2,8 +2,9 @@
 //! and problem A.
 
 use super::series::{assignments, fixed_values, values_in_order};
-use super::{AircraftArgs, OutputArgs, PolySourceArgs, parse_number, read_input};
+use super::{AircraftArgs, FieldSpec, OutputArgs, PolySourceArgs, parse_number, read_input};
 use crate::domain::RationalField;
+use crate::encode::json::Envelope;
 use crate::error::{Error, Result};
 use crate::matrix::Matrix;
 use crate::model::{Aircraft, ConstantSet, build_model, model_charpoly};
@@ -408,7 +409,9 @@ pub fn cancellation_report(args: &CancellationInput) -> Result<(String, Value)> 
         target.write(ladder.to_csv().as_bytes())?;
         text += &format!("\nper-coefficient CSV written to {}\n", path.display());
     }
-    Ok((text, to_json(&ladder)?))
+    // a ladder runs over several fields: the envelope names the exact input's, each rung its own
+    let doc = Envelope::new("study cancellation", &FieldSpec::Q).wrap(to_json(&ladder)?);
+    Ok((text, doc))
 }
 
 /// Checks the `--csv` destination before the computation (see
@@ -436,5 +439,6 @@ fn to_json<T: serde::Serialize>(value: &T) -> Result<Value> {
 /// Only for internal failures (fixed inputs).
 pub fn problem_a_command() -> Result<(String, Value)> {
     let a = crate::study::problem_a::problem_a()?;
-    Ok((crate::study::studies::render_problem_a(&a), to_json(&a)?))
+    let doc = Envelope::new("study problem-a", &FieldSpec::Q).wrap(to_json(&a)?);
+    Ok((crate::study::studies::render_problem_a(&a), doc))
 }
