@@ -51,6 +51,7 @@ pub mod algorithms;
 pub mod cli;
 pub mod domain;
 pub mod error;
+pub mod limits;
 pub mod matrix;
 pub mod model;
 pub mod poly;

@@ -1,16 +1,19 @@
 //! The `hensel-lab` command line: parse, dispatch to `hensel_lab::cli::*_command`, print, exit.
 //! Arguments, output and exit codes are documented in `hensel_lab::cli`.
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Subcommand};
 use hensel_lab::cli;
 use std::process::ExitCode;
 
 /// Exact and arbitrary-precision computer algebra at singular points.
-#[derive(Parser)]
+#[derive(clap::Parser)]
 #[command(name = "hensel-lab", version, about, long_about = None)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// The resource limits (global flags; see `hensel_lab::limits`).
+    #[command(flatten)]
+    limits: cli::LimitArgs,
 }
 
 #[derive(Subcommand)]
@@ -61,33 +64,47 @@ enum Command {
     Charpoly(cli::CharpolyArgs),
 }
 
-/// Runs the command; returns its result and where it prints.
+/// Runs the command once `ready` (the limits are installed and the requested precision
+/// checked) is `Ok`; returns its result and where it prints.
 fn run(
     command: &Command,
+    ready: hensel_lab::Result<()>,
 ) -> (
     hensel_lab::Result<(String, serde_json::Value)>,
     cli::OutputArgs,
 ) {
+    macro_rules! go {
+        ($run:expr, $output:expr) => {
+            (ready.and_then(|()| $run), $output)
+        };
+    }
     match command {
-        Command::Expand(a) => (cli::expand_command(a), a.output),
-        Command::Model(a) => (cli::model_command(a), a.output),
-        Command::Series(a) => (cli::series_command(a), a.output),
-        Command::Reproduce(a) => (cli::reproduce_command(a), a.output),
-        Command::Study { command } => (cli::study_command(command), command.output()),
-        Command::Hensel(a) => (cli::hensel_command(a), a.output),
-        Command::HenselSeries(a) => (cli::hensel_series_command(a), a.output),
-        Command::Perturb(a) => (cli::perturb_command(a), a.output),
-        Command::Sqf(a) => (cli::sqf_command(a), a.output),
-        Command::Gcd(a) => (cli::gcd_command(a), a.output),
-        Command::Roots(a) => (cli::roots_command(a), a.output),
-        Command::Charpoly(a) => (cli::charpoly_command(a), a.output),
+        Command::Expand(a) => go!(cli::expand_command(a), a.output),
+        Command::Model(a) => go!(cli::model_command(a), a.output),
+        Command::Series(a) => go!(cli::series_command(a), a.output),
+        Command::Reproduce(a) => go!(cli::reproduce_command(a), a.output),
+        Command::Study { command } => go!(cli::study_command(command), command.output()),
+        Command::Hensel(a) => go!(cli::hensel_command(a), a.output),
+        Command::HenselSeries(a) => go!(cli::hensel_series_command(a), a.output),
+        Command::Perturb(a) => go!(cli::perturb_command(a), a.output),
+        Command::Sqf(a) => go!(cli::sqf_command(a), a.output),
+        Command::Gcd(a) => go!(cli::gcd_command(a), a.output),
+        Command::Roots(a) => go!(cli::roots_command(a), a.output),
+        Command::Charpoly(a) => go!(cli::charpoly_command(a), a.output),
     }
 }
 
 fn main() -> ExitCode {
-    let code = match Cli::try_parse() {
-        Ok(args) => {
-            let (result, output) = run(&args.command);
+    let parsed = Cli::command()
+        .try_get_matches()
+        .and_then(|m| Cli::from_arg_matches(&m).map(|args| (m, args)));
+    let code = match parsed {
+        Ok((matches, args)) => {
+            let ready = args
+                .limits
+                .install()
+                .and_then(|_| cli::check_requested_precision(&matches));
+            let (result, output) = run(&args.command, ready);
             cli::output::emit(result, output)
         }
         Err(e) => cli::output::emit_parse_error(&e),

@@ -195,6 +195,7 @@ pub fn taylor_root_newton<F: NumericField>(
     root: &F::Element,
     order: u32,
 ) -> Result<TaylorRoot<F>> {
+    crate::limits::check_series_work("the Taylor series root", order.into(), params.len() as u64)?;
     let (g, z, d) = prepare(f, x, params, point, root)?;
     let ring = f.ring().clone();
     let vars = g.ring().vars().clone();
@@ -237,6 +238,7 @@ pub fn taylor_root_lifting<F: NumericField>(
     root: &F::Element,
     order: u32,
 ) -> Result<TaylorRoot<F>> {
+    crate::limits::check_series_work("the Taylor series root", order.into(), params.len() as u64)?;
     let (g, z, d) = prepare(f, x, params, point, root)?;
     let ring = f.ring().clone();
     let vars = g.ring().vars().clone();

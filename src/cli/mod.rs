@@ -13,6 +13,10 @@
 //!   `--prec BITS` the shorthand for `--field mpfr:BITS`.
 //! * Errors go to stderr as `hensel-lab: ...`, naming what and where (line and column for
 //!   text, the file for files).
+//! * Resource limits ([`crate::limits`]): `--max-input-bytes`, `--max-degree`, `--max-terms`,
+//!   `--max-prec`, `--max-order`, `--max-matrix-dim`, `--max-cost` ([`LimitArgs`], global to
+//!   every subcommand) override the `HENSEL_MAX_*` environment variables; an input beyond a
+//!   limit is refused (exit 2) with the limit, its value and how to raise it.
 //!
 //! # Exit codes
 //!
@@ -26,6 +30,7 @@ pub mod args;
 mod expand;
 mod hensel;
 mod hensel_series;
+pub mod limit_args;
 mod model;
 pub mod output;
 mod perturb;
@@ -47,6 +52,7 @@ pub use hensel::{
 pub use hensel_series::{
     HenselSeriesArgs, HenselSeriesInput, hensel_series_command, hensel_series_report,
 };
+pub use limit_args::{LimitArgs, check_requested_precision};
 pub use model::{
     CONSTANT_SYMBOLS, CharpolyArgs, ModelArgs, charpoly_command, load_aircraft, model_command,
 };
@@ -67,7 +73,6 @@ pub use study::{
 };
 
 use crate::error::{Error, Result};
-use std::io::Read;
 use std::path::Path;
 
 /// Exit code for bad input (a parse error, an invalid argument, an unreadable input file).
@@ -92,26 +97,17 @@ pub fn exit_code(e: &Error) -> i32 {
     }
 }
 
-/// Reads an input file whole, naming the file in the error; `-` reads stdin.
+/// Reads an input file whole, naming the file in the error; `-` reads stdin. At most
+/// [`crate::limits::Limits::max_input_bytes`] are read ([`crate::limits::read_text_capped`]).
 ///
 /// # Errors
-/// [`Error::Io`] with the path (`<stdin>` for `-`).
+/// [`Error::Io`] with the path (`<stdin>` for `-`); [`Error::InvalidInput`] when the input is
+/// longer than the input size limit.
 pub fn read_input(path: &Path) -> Result<String> {
     if path == Path::new("-") {
-        let mut text = String::new();
-        return std::io::stdin()
-            .lock()
-            .read_to_string(&mut text)
-            .map(|_| text)
-            .map_err(|source| Error::Io {
-                path: "<stdin>".into(),
-                source,
-            });
+        return crate::limits::read_text_capped(std::io::stdin().lock(), Path::new("<stdin>"));
     }
-    std::fs::read_to_string(path).map_err(|source| Error::Io {
-        path: path.to_path_buf(),
-        source,
-    })
+    crate::limits::read_file_capped(path)
 }
 
 /// A certified root's midpoint as an exact rational; an infinite or NaN midpoint is a bug

@@ -204,6 +204,7 @@ pub fn charpoly_command(args: &CharpolyArgs) -> Result<(String, Value)> {
                 },
                 other => other,
             })?;
+            crate::matrix::charpoly::check_charpoly_exponents(&m)?;
             let (_, factors) = charpoly_by_blocks(&m)?;
             let mut blocks = Vec::new();
             let ring = m.ring().clone();

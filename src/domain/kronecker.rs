@@ -110,8 +110,8 @@ fn unpack(v: &Integer, s: u64, n: usize) -> Vec<Integer> {
     let raw: Vec<Integer> = (0..n)
         .map(|i| extract(&w, s * i as u64, s, &mut buf))
         .collect();
-    let half = Integer::from(Integer::u_pow_u(2, (s - 1) as u32));
-    let full = Integer::from(Integer::u_pow_u(2, s as u32));
+    let half = Integer::from(1) << (s - 1) as usize;
+    let full = Integer::from(1) << s as usize;
     let mut borrow = false;
     let mut out = Vec::with_capacity(n);
     for mut r in raw {
@@ -136,6 +136,9 @@ fn max_bits(c: &[Integer]) -> u64 {
 
 /// The product of two dense integer polynomials (low degree first) by Kronecker substitution.
 /// Empty input gives an empty product.
+///
+/// # Panics
+/// When the packed integers would exceed [`MAX_PACKED_BITS`] (see [`kronecker_slot_bits`]).
 ///
 /// ```
 /// use hensel_lab::domain::kronecker::mul_kronecker_z;
@@ -174,10 +177,50 @@ fn mul_z_iter<'a>(
     unpack(&prod, s, n)
 }
 
-/// Slot width for a product of polynomials with these coefficient sizes and lengths.
+/// The largest packed integer, in bits, that Kronecker substitution builds: GMP counts the
+/// limbs of an integer in a C `int`, so an integer has fewer than 2^31 limbs of 64 bits.
+pub const MAX_PACKED_BITS: u64 = ((1u64 << 31) - 1) * 64;
+
+/// The slot width `s` for a product of polynomials with these coefficient sizes (bits) and
+/// lengths, checked: `s` and the packed size `(len_a + len_b − 1)·s` are computed exactly and
+/// must stay within [`MAX_PACKED_BITS`] (so that no offset `s·i` can wrap).
+///
+/// # Errors
+/// [`crate::Error::InvalidInput`] with the sizes when the packed product would exceed
+/// [`MAX_PACKED_BITS`].
+///
+/// ```
+/// use hensel_lab::domain::kronecker::{MAX_PACKED_BITS, kronecker_slot_bits};
+/// // 10-bit by 20-bit coefficients, 3 and 5 terms: 10 + 20 + bits(3) + 2 = 34
+/// assert_eq!(kronecker_slot_bits(10, 20, 3, 5).unwrap(), 34);
+/// assert!(kronecker_slot_bits(MAX_PACKED_BITS, 0, 1, 1).is_err());
+/// ```
+pub fn kronecker_slot_bits(
+    bits_a: u64,
+    bits_b: u64,
+    len_a: usize,
+    len_b: usize,
+) -> crate::Result<u64> {
+    let terms = len_a.min(len_b) as u128;
+    let s = bits_a as u128 + bits_b as u128 + (128 - terms.leading_zeros() as u128) + 2;
+    let len = (len_a as u128 + len_b as u128).saturating_sub(1).max(1);
+    let total = s * len;
+    if total > MAX_PACKED_BITS as u128 {
+        return Err(crate::Error::invalid(format!(
+            "a Kronecker product of {len_a} by {len_b} coefficients of {bits_a} and {bits_b} bits \
+             would pack {total} bits; the limit is {MAX_PACKED_BITS} \
+             (hensel_lab::domain::kronecker::MAX_PACKED_BITS, GMP's integer size)"
+        )));
+    }
+    Ok(s as u64)
+}
+
+/// [`kronecker_slot_bits`] for a product that is about to be computed.
+///
+/// # Panics
+/// When the packed product exceeds [`MAX_PACKED_BITS`] (GMP could not hold it either).
 fn slot_bits(bits_a: u64, bits_b: u64, len_a: usize, len_b: usize) -> u64 {
-    let terms = len_a.min(len_b) as u64;
-    bits_a + bits_b + (64 - terms.leading_zeros() as u64) + 2
+    kronecker_slot_bits(bits_a, bits_b, len_a, len_b).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// An integer polynomial and a positive common denominator with `p = num / den`.

@@ -59,7 +59,7 @@ pub use complex::{ComplexF64Field, ComplexMpfrField};
 pub use f64_field::F64Field;
 pub use field_spec::FieldSpec;
 pub use magnitude::Magnitude;
-pub use mpfr::MpfrField;
+pub use mpfr::{MAX_PREC as MPFR_MAX_PREC, MpfrField};
 pub use num_rational::BigRationalField;
 pub use rational::{RationalField, parse_decimal, rational_to_decimal};
 pub use sqrt::SquareRoots;

@@ -20,6 +20,43 @@ use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, MultiPolyRing};
 use rug::Rational;
 
+/// Checks, before any product, that the exponents of `det(x·I − A)` for a matrix of
+/// polynomials fit: its degree in every variable is at most `n · max_ij deg(a_ij)` (a sum of
+/// products of `n` entries), which must stay within
+/// [`crate::poly::MAX_MONOMIAL_EXPONENT`].
+///
+/// ```
+/// use hensel_lab::matrix::{charpoly::check_charpoly_exponents, parse_matrix};
+/// // 2 × 2 with an entry of degree 2^24: the determinant has degree at most 2^25
+/// assert!(check_charpoly_exponents(&parse_matrix("2 2\nt^16777216, 1\n0, 1\n", None).unwrap()).is_ok());
+/// ```
+///
+/// # Errors
+/// [`Error::InvalidInput`] naming the variable, the degree bound and the limit.
+pub fn check_charpoly_exponents<R: Ring>(a: &Matrix<MultiPolyRing<R>>) -> Result<()> {
+    let n = a.rows().max(a.cols()) as u128;
+    let vars = a.ring().vars();
+    let mut max = vec![0u64; vars.len()];
+    for e in a.entries() {
+        for (m, d) in max.iter_mut().zip(e.degrees()) {
+            *m = (*m).max(d);
+        }
+    }
+    for (k, &d) in max.iter().enumerate() {
+        let bound = n * d as u128;
+        if bound > crate::poly::MAX_MONOMIAL_EXPONENT as u128 {
+            return Err(Error::invalid(format!(
+                "the characteristic polynomial of this {n}×{n} matrix may have degree {bound} in {} \
+                 (n × the largest entry degree {d}); exponents are limited to {} \
+                 (hensel_lab::poly::MAX_MONOMIAL_EXPONENT, 32 bits)",
+                vars.names()[k],
+                crate::poly::MAX_MONOMIAL_EXPONENT
+            )));
+        }
+    }
+    Ok(())
+}
+
 fn require_square<R: Ring>(a: &Matrix<R>) -> Result<usize> {
     if !a.is_square() {
         return Err(Error::invalid(format!(

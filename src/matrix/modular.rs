@@ -244,7 +244,8 @@ fn interpolate(f: &Zp, s: &Simplex, vals: &mut [u64], inv_small: &[u64]) {
 /// ```
 ///
 /// # Errors
-/// When `a` is not square.
+/// When `a` is not square, or the exponents of the result would exceed
+/// [`crate::poly::MAX_MONOMIAL_EXPONENT`] ([`super::charpoly::check_charpoly_exponents`]).
 pub fn charpoly_modular(
     a: &Matrix<MultiPolyRing<RationalField>>,
 ) -> Result<DensePoly<MultiPolyRing<RationalField>>> {
@@ -255,6 +256,7 @@ pub fn charpoly_modular(
             a.cols()
         )));
     }
+    super::charpoly::check_charpoly_exponents(a)?;
     let n = a.rows();
     let ring = a.ring().clone();
     let vars = ring.vars().clone();

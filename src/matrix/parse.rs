@@ -8,7 +8,9 @@ use crate::domain::RationalField;
 use crate::error::{Error, Result};
 use crate::poly::{MultiPoly, MultiPolyRing, Vars, parse_exact};
 
-/// Largest accepted dimension (bounded work on hostile input).
+/// Largest dimension a matrix file may ever declare; the limit in force, default 100, is
+/// [`crate::limits::Limits::max_matrix_dim`] (`--max-matrix-dim`, `HENSEL_MAX_MATRIX_DIM`),
+/// which can be raised up to this.
 pub const MAX_DIMENSION: usize = 2000;
 
 /// Parses a matrix file into a matrix over Q[x1..xk]; the ring's variables are `first`
@@ -60,6 +62,18 @@ pub fn parse_matrix(
             ));
         }
     };
+    let limit = crate::limits::current().max_matrix_dim;
+    if rows.max(cols) as u64 > limit {
+        return Err(Error::parse(
+            hline,
+            1,
+            crate::limits::Limit::MatrixDim.message(
+                &format!("the matrix dimension ({rows}×{cols})"),
+                rows.max(cols),
+                limit,
+            ),
+        ));
+    }
     let mut entries: Vec<MultiPoly<RationalField>> = Vec::with_capacity(rows * cols);
     let mut last_line = hline;
     for r in 0..rows {

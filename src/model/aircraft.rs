@@ -128,12 +128,10 @@ impl Aircraft {
     ///
     /// # Errors
     /// [`Error::Io`] when the file cannot be read; [`Error::InvalidInput`] naming the file and
-    /// the field for bad or missing fields.
+    /// the field for bad or missing fields, or when the file is longer than the input size
+    /// limit ([`crate::limits::read_file_capped`]).
     pub fn from_file(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text = crate::limits::read_file_capped(path)?;
         Aircraft::from_toml(&text, &path.display().to_string())
     }
 

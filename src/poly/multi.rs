@@ -104,12 +104,16 @@ struct MonomialPacking {
 impl MonomialPacking {
     /// A packing wide enough for every exponent of `a·b`, if 64 bits suffice.
     fn for_product<R: Ring>(a: &MultiPoly<R>, b: &MultiPoly<R>) -> Option<Self> {
-        let n = a.vars.len();
+        Self::for_bounds(&MultiPoly::product_degree_bounds(a, b))
+    }
+
+    /// A packing whose field `k` holds every exponent up to `bounds[k]`, if 64 bits suffice.
+    fn for_bounds(bounds: &[u64]) -> Option<Self> {
+        let n = bounds.len();
         let mut shifts = Vec::with_capacity(n);
         let mut masks = Vec::with_capacity(n);
         let mut used = 0u32;
-        for k in 0..n {
-            let bound = a.degree_in(k).unwrap_or(0) as u64 + b.degree_in(k).unwrap_or(0) as u64;
+        for &bound in bounds {
             let bits = (64 - bound.leading_zeros()).max(1);
             if used + bits > 64 {
                 return None;
@@ -192,6 +196,24 @@ pub fn cmp_grlex(a: &[u32], b: &[u32]) -> Ordering {
 /// ```
 pub fn u_degree(exps: &[u32]) -> u64 {
     exps.iter().skip(1).map(|&d| d as u64).sum()
+}
+
+/// The largest exponent of one variable in a monomial: exponents are stored as `u32`.
+///
+/// Every operation that adds or multiplies exponents (products, powers, substitutions, the
+/// packing of monomials into machine words) computes the resulting exponents in `u64` first
+/// and refuses a result above this limit, so an exponent never wraps. The checked forms
+/// ([`MultiPoly::try_mul`], [`MultiPoly::try_pow`], [`MultiPoly::try_substitute`]) return
+/// [`Error::InvalidInput`]; the infallible ones (`mul`, `pow`, `substitute`, the
+/// [`Ring`] operations of [`MultiPolyRing`]) panic with the same message instead.
+pub const MAX_MONOMIAL_EXPONENT: u64 = u32::MAX as u64;
+
+/// The error of an exponent above [`MAX_MONOMIAL_EXPONENT`].
+fn exponent_overflow(what: &str, var: &str, degree: u128) -> Error {
+    Error::invalid(format!(
+        "{what} would have degree {degree} in {var}; exponents are limited to {MAX_MONOMIAL_EXPONENT} \
+         (hensel_lab::poly::MAX_MONOMIAL_EXPONENT, 32 bits)"
+    ))
 }
 
 /// A sparse multivariate polynomial over `R`.
@@ -638,25 +660,65 @@ impl<R: Ring> MultiPoly<R> {
     /// by the operands' degrees), so a monomial product is one integer addition; products are
     /// accumulated in a hash table keyed by the packed monomial with fused multiply-adds, then
     /// unpacked and sorted once. Otherwise the same with exponent vectors as keys.
+    ///
+    /// # Panics
+    /// When an exponent of the product would exceed [`MAX_MONOMIAL_EXPONENT`] (see
+    /// [`MultiPoly::try_mul`] for the checked form).
     pub(crate) fn mul_truncated(
         &self,
         other: &Self,
         weight: impl Fn(&[u32]) -> u64,
         max: u64,
     ) -> Self {
+        self.try_mul_truncated(other, weight, max)
+            .unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// [`MultiPoly::mul_truncated`], or [`Error::InvalidInput`] naming the variable and the
+    /// limit when an exponent of the product would exceed [`MAX_MONOMIAL_EXPONENT`].
+    pub(crate) fn try_mul_truncated(
+        &self,
+        other: &Self,
+        weight: impl Fn(&[u32]) -> u64,
+        max: u64,
+    ) -> Result<Self> {
         if self.vars != other.vars {
             let (a, b) = self.aligned(other);
-            return a.mul_truncated(&b, weight, max);
+            return a.try_mul_truncated(&b, weight, max);
         }
         if self.is_zero() || other.is_zero() {
-            return Self::zero(self.ring.clone(), self.vars.clone());
+            return Ok(Self::zero(self.ring.clone(), self.vars.clone()));
         }
+        let bounds = Self::product_degree_bounds(self, other);
         let wa: Vec<u64> = self.terms().map(|(e, _)| weight(e)).collect();
         let wb: Vec<u64> = other.terms().map(|(e, _)| weight(e)).collect();
-        match MonomialPacking::for_product(self, other) {
-            Some(pack) => self.mul_packed(other, &pack, &wa, &wb, max),
-            None => self.mul_unpacked(other, &wa, &wb, max),
+        if bounds.iter().all(|&d| d <= MAX_MONOMIAL_EXPONENT)
+            && let Some(pack) = MonomialPacking::for_bounds(&bounds)
+        {
+            return Ok(self.mul_packed(other, &pack, &wa, &wb, max));
         }
+        // exponent vectors as keys; every kept exponent is checked (a truncation may keep
+        // the product within the limit although the operands' degrees add up beyond it)
+        self.mul_unpacked(other, &wa, &wb, max)
+    }
+
+    /// `deg_k a + deg_k b` for every variable `k`, in `u64` (the exponents of `a·b` are at
+    /// most these).
+    fn product_degree_bounds(a: &Self, b: &Self) -> Vec<u64> {
+        let (da, db) = (a.degrees(), b.degrees());
+        da.iter().zip(&db).map(|(x, y)| x + y).collect()
+    }
+
+    /// The degree in every variable, in variable order, in `u64` (all 0 for zero), in one
+    /// pass over the terms.
+    pub fn degrees(&self) -> Vec<u64> {
+        let mut d = vec![0u64; self.vars.len()];
+        for (e, _) in self.terms() {
+            for (dk, &x) in d.iter_mut().zip(e) {
+                *dk = (*dk).max(x as u64);
+            }
+        }
+        d
     }
 
     fn mul_packed(
@@ -815,7 +877,7 @@ impl<R: Ring> MultiPoly<R> {
         Some(self.assemble_sorted(exps, coeffs))
     }
 
-    fn mul_unpacked(&self, other: &Self, wa: &[u64], wb: &[u64], max: u64) -> Self {
+    fn mul_unpacked(&self, other: &Self, wa: &[u64], wb: &[u64], max: u64) -> Result<Self> {
         let r = &self.ring;
         let n = self.vars.len();
         let mut index: std::collections::HashMap<Vec<u32>, usize> =
@@ -829,7 +891,10 @@ impl<R: Ring> MultiPoly<R> {
                     continue;
                 }
                 for k in 0..n {
-                    e[k] = ea[k] + eb[k];
+                    let sum = ea[k] as u64 + eb[k] as u64;
+                    e[k] = u32::try_from(sum).map_err(|_| {
+                        exponent_overflow("the product", &self.vars.names()[k], sum as u128)
+                    })?;
                 }
                 match index.get(e.as_slice()) {
                     Some(&slot) => r.mul_add_assign(&mut acc[slot], ca, cb),
@@ -841,7 +906,7 @@ impl<R: Ring> MultiPoly<R> {
                 }
             }
         }
-        self.assemble_sorted(exps, acc)
+        Ok(self.assemble_sorted(exps, acc))
     }
 
     /// Builds a polynomial from distinct monomials in any order (flat exponents).
@@ -870,8 +935,30 @@ impl<R: Ring> MultiPoly<R> {
     }
 
     /// `self · other`.
+    ///
+    /// # Panics
+    /// When an exponent of the product would exceed [`MAX_MONOMIAL_EXPONENT`]; use
+    /// [`MultiPoly::try_mul`] where the degrees are not known to be small.
     pub fn mul(&self, other: &Self) -> Self {
         self.mul_truncated(other, |_| 0, 0)
+    }
+
+    /// `self · other`, checked: the exponents of the product are computed in `u64` first.
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] naming the variable, the degree and the limit when an exponent
+    /// of the product would exceed [`MAX_MONOMIAL_EXPONENT`].
+    ///
+    /// ```
+    /// use hensel_lab::poly::{MAX_MONOMIAL_EXPONENT, parse_exact};
+    /// let half = parse_exact("x^16777216").unwrap().pow(128); // x^(2^31)
+    /// let below = half.try_mul(&parse_exact("x^16777216").unwrap().pow(127)).unwrap();
+    /// assert_eq!(below.total_degree(), Some((1 << 31) + 127 * (1 << 24)));
+    /// assert!(half.try_mul(&half).is_err()); // 2^32 > 2^32 - 1
+    /// # assert_eq!(MAX_MONOMIAL_EXPONENT, (1 << 32) - 1);
+    /// ```
+    pub fn try_mul(&self, other: &Self) -> Result<Self> {
+        self.try_mul_truncated(other, |_| 0, 0)
     }
 
     /// `self += a · b`, accumulating the products directly into this polynomial's terms
@@ -927,7 +1014,42 @@ impl<R: Ring> MultiPoly<R> {
     }
 
     /// `self^n` by binary powering.
-    pub fn pow(&self, mut n: u64) -> Self {
+    ///
+    /// # Panics
+    /// When an exponent of the power would exceed [`MAX_MONOMIAL_EXPONENT`]; see
+    /// [`MultiPoly::try_pow`].
+    pub fn pow(&self, n: u64) -> Self {
+        self.try_pow(n).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// `self^n`, checked: `n · deg_k self` is computed exactly before any product.
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] naming the variable, the degree and the limit when an exponent
+    /// of the power would exceed [`MAX_MONOMIAL_EXPONENT`].
+    pub fn try_pow(&self, n: u64) -> Result<Self> {
+        if !self.is_zero() && n > 0 {
+            let bounds: Vec<u128> = self
+                .degrees()
+                .iter()
+                .map(|&d| d as u128 * n as u128)
+                .collect();
+            if let Some(k) = bounds
+                .iter()
+                .position(|&d| d > MAX_MONOMIAL_EXPONENT as u128)
+            {
+                return Err(exponent_overflow(
+                    &format!("the power {n}"),
+                    &self.vars.names()[k],
+                    bounds[k],
+                ));
+            }
+        }
+        Ok(self.pow_unchecked(n))
+    }
+
+    /// Binary powering once the degrees are known to fit.
+    fn pow_unchecked(&self, mut n: u64) -> Self {
         let mut result = Self::constant(self.ring.clone(), self.vars.clone(), self.ring.one());
         let mut base = self.clone();
         while n > 0 {
@@ -998,13 +1120,44 @@ impl<R: Ring> MultiPoly<R> {
     }
 
     /// Substitutes the polynomial `q` for variable number `i` (Horner in that variable).
+    ///
+    /// # Panics
+    /// When an exponent of the result would exceed [`MAX_MONOMIAL_EXPONENT`]; see
+    /// [`MultiPoly::try_substitute`].
     pub fn substitute(&self, i: usize, q: &Self) -> Self {
+        self.try_substitute(i, q).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// [`MultiPoly::substitute`], checked: every exponent of the result is at most
+    /// `deg_k self + deg_i self · deg_k q`, computed exactly before any product.
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] naming the variable, the degree bound and the limit when it
+    /// exceeds [`MAX_MONOMIAL_EXPONENT`].
+    pub fn try_substitute(&self, i: usize, q: &Self) -> Result<Self> {
+        if self.vars != q.vars {
+            let (a, b) = self.aligned(q);
+            let i = a.vars.require(&self.vars.names()[i])?;
+            return a.try_substitute(i, &b);
+        }
+        let (ds, dq) = (self.degrees(), q.degrees());
+        let di = ds.get(i).copied().unwrap_or(0) as u128;
+        for k in 0..ds.len() {
+            let bound = ds[k] as u128 + di * dq[k] as u128;
+            if bound > MAX_MONOMIAL_EXPONENT as u128 {
+                return Err(exponent_overflow(
+                    &format!("substituting for {}", self.vars.names()[i]),
+                    &self.vars.names()[k],
+                    bound,
+                ));
+            }
+        }
         let u = self.to_univariate(i);
         let mut acc = Self::zero(self.ring.clone(), self.vars.clone());
         for c in u.coeffs().iter().rev() {
-            acc = acc.mul(q).add(c);
+            acc = acc.try_mul(q)?.add(c);
         }
-        acc
+        Ok(acc)
     }
 
     /// The substitution `x_i → a·x_i + b`.
@@ -1108,7 +1261,9 @@ impl<R: Ring> MultiPoly<R> {
                     )));
                 }
                 let mut ne = e.to_vec();
-                ne[i] = k as u32;
+                ne[i] = u32::try_from(k).map_err(|_| {
+                    exponent_overflow("the polynomial", &vars.names()[i], k as u128)
+                })?;
                 terms.push((ne, a.clone()));
             }
         }

@@ -22,26 +22,31 @@
 //!
 //! Errors carry the 1-based line and column and say what was expected. Work is bounded:
 //! nesting deeper than [`MAX_DEPTH`], exponents above [`MAX_EXPONENT`], and powers or products
-//! whose expansion would exceed [`MAX_TERMS`] terms, [`MAX_BITS`] bits of coefficients or
-//! degree [`MAX_DEGREE`] (in one variable or in total) are refused with an error before any
-//! work is done — an exponent never wraps around.
+//! whose expansion would exceed the term limit (default [`MAX_TERMS`]), [`MAX_BITS`] bits of
+//! coefficients or the degree limit (default [`MAX_DEGREE`], in one variable or in total) are
+//! refused with an error before any work is done — an exponent never wraps around. The term
+//! and degree limits in force are those of [`crate::limits::current`].
 
 use super::multi::{MultiPoly, Vars};
 use crate::domain::{ConvertExact, Field, RationalField, parse_decimal};
 use crate::error::{Error, Result};
+use crate::limits::Limit;
 use rug::Rational;
 
 /// Deepest accepted nesting of parentheses and unary signs.
 pub const MAX_DEPTH: usize = 256;
 /// Largest accepted exponent after `^`.
 pub const MAX_EXPONENT: u64 = 1_000_000;
-/// Largest number of terms an intermediate expansion may have.
+/// The default of the largest number of terms an intermediate expansion may have; the limit
+/// in force is [`crate::limits::Limits::max_terms`] (`--max-terms`, `HENSEL_MAX_TERMS`).
 pub const MAX_TERMS: f64 = 2.0e6;
 /// Largest estimated total size, in bits, of the coefficients of an intermediate expansion.
 pub const MAX_BITS: f64 = 2.0e8;
-/// Largest degree, in one variable or in total, that an expanded product or power may have:
-/// 2^24, far below the 2^32 at which the 32-bit exponents of [`MultiPoly`] would wrap, so
-/// that the products the algorithms form from such an input stay exact too.
+/// The default of the largest degree, in one variable or in total, that an expanded product
+/// or power may have: 2^24, far below the 2^32 at which the 32-bit exponents of
+/// [`MultiPoly`] would overflow, so that the products the algorithms form from such an
+/// input stay within range too. The limit in force is
+/// [`crate::limits::Limits::max_degree`] (`--max-degree`, `HENSEL_MAX_DEGREE`).
 pub const MAX_DEGREE: u64 = 1 << 24;
 
 /// Options of [`parse_with`].
@@ -643,14 +648,17 @@ fn checked_mul(
     }
     let terms = x.len() as f64 * y.len() as f64;
     let bits = (max_bits(x) + max_bits(y)) * terms;
-    if terms > MAX_TERMS * 50.0 || bits > MAX_BITS {
+    let max_terms = crate::limits::current().max_terms as f64;
+    if terms > max_terms * 50.0 || bits > MAX_BITS {
         return Err(Error::parse(
             line,
             col,
             format!(
-                "this product is too large to expand ({} × {} terms)",
+                "this product is too large to expand ({} × {} terms; the {} is {max_terms:.0}, products up to 50 times it; {})",
                 x.len(),
-                y.len()
+                y.len(),
+                Limit::Terms.what(),
+                Limit::Terms.how_to_raise()
             ),
         ));
     }
@@ -683,14 +691,22 @@ fn max_bits(p: &MultiPoly<RationalField>) -> f64 {
         .fold(1.0, f64::max)
 }
 
-/// The degrees of `x^a · y^b` (in each variable and in total), checked against
-/// [`MAX_DEGREE`] in `u64` before anything is computed.
+/// The degrees of `x^a · y^b` (in each variable and in total), checked against the degree
+/// limit ([`crate::limits::Limits::max_degree`]) in `u64` before anything is computed.
 fn check_degree(
     x: &MultiPoly<RationalField>,
     y: &MultiPoly<RationalField>,
     a: u64,
     b: u64,
 ) -> std::result::Result<(), String> {
+    let max = crate::limits::current().max_degree;
+    let limit = || {
+        format!(
+            "the {} is {max}; {}",
+            Limit::Degree.what(),
+            Limit::Degree.how_to_raise()
+        )
+    };
     let combined = |dx: u64, dy: u64| dx.saturating_mul(a).saturating_add(dy.saturating_mul(b));
     let vars = x.vars().union(y.vars());
     for name in vars.names() {
@@ -701,17 +717,13 @@ fn check_degree(
                 .unwrap_or(0) as u64
         };
         let d = combined(deg(x), deg(y));
-        if d > MAX_DEGREE {
-            return Err(format!(
-                "has degree {d} in {name}; the limit is {MAX_DEGREE} (hensel_lab::poly::MAX_DEGREE)"
-            ));
+        if d > max {
+            return Err(format!("has degree {d} in {name}; {}", limit()));
         }
     }
     let total = combined(x.total_degree().unwrap_or(0), y.total_degree().unwrap_or(0));
-    if total > MAX_DEGREE {
-        return Err(format!(
-            "has total degree {total}; the limit is {MAX_DEGREE} (hensel_lab::poly::MAX_DEGREE)"
-        ));
+    if total > max {
+        return Err(format!("has total degree {total}; {}", limit()));
     }
     Ok(())
 }
@@ -727,20 +739,30 @@ fn check_power_size(
     }
     let t = p.len() as f64;
     let nf = n as f64;
-    let terms = if p.len() <= 1 {
-        1.0
-    } else {
-        // at most C(n + t − 1, t − 1) monomials, and at most C(n·deg + v, v)
-        let by_terms = log_binomial(nf + t - 1.0, t - 1.0);
-        let deg = p.total_degree().unwrap_or(0) as f64;
-        let v = nvars as f64;
-        let by_degree = log_binomial(nf * deg + v, v);
-        by_terms.min(by_degree).exp()
-    };
-    let bits_per_coeff = nf * (max_bits(p) + t.log2().max(0.0)) + 1.0;
-    if terms > MAX_TERMS {
+    let terms = power_terms(p, n, nvars);
+    // binary powering ends with a product of p^⌈n/2⌉ by p^⌊n/2⌋ (or a square): the pairs of
+    // their terms are the coefficient products of that last step
+    let cost = power_terms(p, n.div_ceil(2), nvars) * power_terms(p, n / 2, nvars);
+    let max_cost = crate::limits::current().max_cost;
+    if n >= 2 && cost > max_cost as f64 {
         return Err(format!(
-            "this power is too large to expand (about {terms:.2e} terms; the limit is {MAX_TERMS:.0e})"
+            "this power is too costly to expand: {}",
+            Limit::Cost.message(
+                &format!(
+                    "the estimated cost of its last product (about {cost:.2e} coefficient products)"
+                ),
+                format!("{cost:.2e}"),
+                max_cost
+            )
+        ));
+    }
+    let bits_per_coeff = nf * (max_bits(p) + t.log2().max(0.0)) + 1.0;
+    let max_terms = crate::limits::current().max_terms as f64;
+    if terms > max_terms {
+        return Err(format!(
+            "this power is too large to expand (about {terms:.2e} terms; the {} is {max_terms:.0}; {})",
+            Limit::Terms.what(),
+            Limit::Terms.how_to_raise()
         ));
     }
     if terms * bits_per_coeff > MAX_BITS {
@@ -750,6 +772,21 @@ fn check_power_size(
         ));
     }
     Ok(())
+}
+
+/// An upper estimate of the number of terms of `p^n`: at most C(n + t − 1, t − 1) monomials
+/// for `t` terms, and at most C(n·deg + v, v) in `v` variables.
+fn power_terms(p: &MultiPoly<RationalField>, n: u64, nvars: usize) -> f64 {
+    if p.len() <= 1 || n == 0 {
+        return 1.0;
+    }
+    let t = p.len() as f64;
+    let nf = n as f64;
+    let by_terms = log_binomial(nf + t - 1.0, t - 1.0);
+    let deg = p.total_degree().unwrap_or(0) as f64;
+    let v = nvars as f64;
+    let by_degree = log_binomial(nf * deg + v, v);
+    by_terms.min(by_degree).exp()
 }
 
 /// ln C(a, b) via lgamma-free Stirling-safe summation for moderate b.

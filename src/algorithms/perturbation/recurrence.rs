@@ -195,6 +195,11 @@ where
     S: FnMut(&OrderStep<'_, F>) -> Result<Vec<MultiPoly<F>>>,
 {
     check_shapes(a_low, a_high)?;
+    crate::limits::check_series_work(
+        "the eigenvalue perturbation series",
+        order.into(),
+        a_high.ring().vars().len() as u64,
+    )?;
     let parts = homogeneous_parts(a_high)?;
     let sys = ShiftedSystem::new(a_low, zeta)?;
     let f = a_low.ring().clone();

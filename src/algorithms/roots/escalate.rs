@@ -20,9 +20,21 @@ impl Plan {
             )));
         }
         let digit_bits = digits_to_bits(opts.digits);
-        let cap = opts
-            .max_precision
-            .unwrap_or_else(|| (64 * opts.digits + 4096).min(MAX_WORKING_PRECISION));
+        // the precision limit of the process bounds the automatic increase
+        let limit = crate::limits::current().max_prec_bits;
+        let prec_limit = u32::try_from(limit).unwrap_or(u32::MAX);
+        if u64::from(digit_bits) > limit {
+            return Err(crate::limits::Limit::PrecBits.exceeded(
+                &format!("the precision {} digits need (bits)", opts.digits),
+                digit_bits,
+                limit,
+            ));
+        }
+        let cap = opts.max_precision.unwrap_or_else(|| {
+            (64 * opts.digits + 4096)
+                .min(MAX_WORKING_PRECISION)
+                .min(prec_limit)
+        });
         let start = match opts.start_precision {
             Some(start) => start,
             None => input_precision.unwrap_or(digit_bits + 32).max(64).min(cap),
@@ -33,6 +45,11 @@ impl Plan {
                     "working precision {prec} bits exceeds {MAX_WORKING_PRECISION}"
                 )));
             }
+            crate::limits::check(
+                crate::limits::Limit::PrecBits,
+                "the working precision (bits)",
+                u64::from(prec),
+            )?;
             ComplexMpfrField::try_new(prec)?;
         }
         if start > cap {
