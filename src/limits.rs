@@ -18,7 +18,7 @@
 //! | precision | 65536 bits | `--max-prec N` | `HENSEL_MAX_PREC` | every MPFR working precision (`--prec`, `--field mpfr:BITS`, ball fields, the automatic increase of `roots`) |
 //! | order | 1000 | `--max-order N` | `HENSEL_MAX_ORDER` | the order k of `hensel`, `series`, `perturb` and the studies |
 //! | matrix dimension | 100 | `--max-matrix-dim N` | `HENSEL_MAX_MATRIX_DIM` | the rows and columns of a matrix file (`charpoly --matrix`) |
-//! | estimated cost | 100000000 | `--max-cost N` | `HENSEL_MAX_COST` | the estimated coefficient products of the truncated series products of a lift to order k in m parameters, C(k + 2m, 2m) per product of two series, checked before the lift starts |
+//! | estimated cost | 1000000000 | `--max-cost N` | `HENSEL_MAX_COST` | the estimated coefficient products of a computation, checked before it starts: a series built order by order to k in m parameters (Hensel lift, Taylor root, Hensel series) costs C(k + 2m + 1, 2m + 1), the perturbation of an n × n matrix n² times that, and an expanded power p^d of the parser terms(p^⌈d/2⌉) · terms(p^⌊d/2⌋) |
 //!
 //! A value is a whole number (underscores allowed: `1_000_000`); `0` is refused.
 
@@ -165,7 +165,7 @@ impl Limits {
         max_prec_bits: 1 << 16,
         max_order: 1000,
         max_matrix_dim: 100,
-        max_cost: 100_000_000,
+        max_cost: 1_000_000_000,
     };
 
     /// The value of one limit.
@@ -312,20 +312,40 @@ pub fn series_product_cost(k: u64, m: u64) -> f64 {
     binomial(k + 2 * m, 2 * m)
 }
 
+/// The estimated number of coefficient products of a computation that builds a power series
+/// in `m` variables order by order up to `k`, one truncated product per order:
+/// `Σ_{j ≤ k} C(j + 2m, 2m) = C(k + 2m + 1, 2m + 1)`.
+///
+/// ```
+/// use hensel_lab::limits::{series_product_cost, series_work_cost};
+/// let sum: f64 = (0..=7).map(|j| series_product_cost(j, 2)).sum();
+/// assert_eq!(series_work_cost(7, 2), sum);
+/// ```
+pub fn series_work_cost(k: u64, m: u64) -> f64 {
+    binomial(k + 2 * m + 1, 2 * m + 1)
+}
+
 /// Checks a computation of order `k` in `m` parameters before it starts: the order against
-/// [`Limits::max_order`] and [`series_product_cost`] against [`Limits::max_cost`].
-/// `what` names the computation ("the Hensel lift") for the message.
+/// [`Limits::max_order`] and `factor ·` [`series_work_cost`]`(k, m)` against
+/// [`Limits::max_cost`] (`factor` counts the series products per order, e.g. `n²` for an
+/// `n × n` matrix times a vector of series). `what` names the computation ("the Hensel
+/// lift") for the message.
 ///
 /// # Errors
 /// [`Error::InvalidInput`] naming the order or the estimate, the limit and how to raise it.
-pub fn check_series_work(what: &str, k: u64, m: u64) -> Result<()> {
+pub fn check_series_work(what: &str, k: u64, m: u64, factor: u64) -> Result<()> {
     check(Limit::Order, &format!("the order of {what}"), k)?;
-    let cost = series_product_cost(k, m);
+    let cost = series_work_cost(k, m) * factor.max(1) as f64;
     let max = current().max_cost;
     if cost > max as f64 {
+        let times = if factor > 1 {
+            format!("{factor} · ")
+        } else {
+            String::new()
+        };
         return Err(Limit::Cost.exceeded(
             &format!(
-                "the estimated cost of {what} (order {k} in {m} parameters: C(k + 2m, 2m) = {cost:.3e} coefficient products per series product)"
+                "the estimated cost of {what} (order k = {k} in m = {m} parameters: {times}C(k + 2m + 1, 2m + 1) coefficient products)"
             ),
             format!("{cost:.3e}"),
             max,

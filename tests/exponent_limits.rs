@@ -6,7 +6,7 @@
 
 use hensel_lab::domain::kronecker::{MAX_PACKED_BITS, kronecker_slot_bits};
 use hensel_lab::domain::{RationalField, Ring};
-use hensel_lab::limits::{Limits, check_series_work, series_product_cost};
+use hensel_lab::limits::{Limits, check_series_work, series_work_cost};
 use hensel_lab::matrix::Matrix;
 use hensel_lab::matrix::charpoly::check_charpoly_exponents;
 use hensel_lab::poly::{MAX_MONOMIAL_EXPONENT, MultiPoly, MultiPolyRing, Vars};
@@ -171,23 +171,27 @@ fn series_work_estimates_at_the_boundary() {
     // the defaults are in force in this test process (nothing installs others)
     assert_eq!(hensel_lab::limits::current(), Limits::DEFAULT);
     let max_order = Limits::DEFAULT.max_order;
-    assert!(check_series_work("the lift", max_order, 0).is_ok());
-    let e = check_series_work("the lift", max_order + 1, 0)
+    assert!(check_series_work("the lift", max_order, 0, 1).is_ok());
+    let e = check_series_work("the lift", max_order + 1, 0, 1)
         .unwrap_err()
         .to_string();
     assert!(
         e.contains("order limit 1000") && e.contains("--max-order"),
         "{e}"
     );
-    // three parameters: C(k + 6, 6) is 99795696 at k = 61 and 109453344 at k = 62, around
-    // the default cost limit 10^8
-    assert_eq!(series_product_cost(61, 3), 99_795_696.0);
-    assert!(check_series_work("the lift", 61, 3).is_ok());
-    let e = check_series_work("the lift", 62, 3)
+    // three parameters: C(k + 7, 7) is 969443904 at k = 61 and 1078897248 at k = 62, around
+    // the default cost limit 10^9
+    assert_eq!(series_work_cost(61, 3), 969_443_904.0);
+    assert!(check_series_work("the lift", 61, 3, 1).is_ok());
+    let e = check_series_work("the lift", 62, 3, 1)
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("1.095e8") && e.contains("cost limit") && e.contains("HENSEL_MAX_COST"),
+        e.contains("1.079e9") && e.contains("cost limit") && e.contains("HENSEL_MAX_COST"),
         "{e}"
     );
+    // a factor (an 8 × 8 perturbation: 64 series products per order): k = 68 passes
+    // (64 · C(73, 5) = 9.61e8), k = 69 does not (64 · C(74, 5) = 1.03e9)
+    assert!(check_series_work("the perturbation", 68, 2, 64).is_ok());
+    assert!(check_series_work("the perturbation", 69, 2, 64).is_err());
 }

@@ -537,7 +537,7 @@ pub fn hensel_series<F: SquareRoots + NumericField>(
     params: &[&str],
     order: usize,
 ) -> Result<HenselSeries<F>> {
-    crate::limits::check_series_work("the Hensel series", order as u64, params.len() as u64)?;
+    crate::limits::check_series_work("the Hensel series", order as u64, params.len() as u64, 1)?;
     let polygon = newton_polygon(f, x, params)?;
     let (f, _) = aligned(f, x, params)?;
     let ring = f.ring().clone();

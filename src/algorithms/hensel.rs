@@ -216,7 +216,12 @@ pub fn hensel_lift<F: NumericField>(
     order: u32,
     test: &ZeroTest,
 ) -> Result<HenselLift<F>> {
-    crate::limits::check_series_work("the Hensel lift", order.into(), params.len() as u64)?;
+    crate::limits::check_series_work(
+        "the Hensel lift",
+        order.into(),
+        params.len() as u64,
+        factors.len() as u64,
+    )?;
     let ring = f.ring().clone();
     let (vars, f) = in_main_and_params(f, x, params)?;
     let u = f.to_univariate(0);

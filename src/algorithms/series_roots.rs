@@ -195,7 +195,12 @@ pub fn taylor_root_newton<F: NumericField>(
     root: &F::Element,
     order: u32,
 ) -> Result<TaylorRoot<F>> {
-    crate::limits::check_series_work("the Taylor series root", order.into(), params.len() as u64)?;
+    crate::limits::check_series_work(
+        "the Taylor series root",
+        order.into(),
+        params.len() as u64,
+        1,
+    )?;
     let (g, z, d) = prepare(f, x, params, point, root)?;
     let ring = f.ring().clone();
     let vars = g.ring().vars().clone();
@@ -238,7 +243,12 @@ pub fn taylor_root_lifting<F: NumericField>(
     root: &F::Element,
     order: u32,
 ) -> Result<TaylorRoot<F>> {
-    crate::limits::check_series_work("the Taylor series root", order.into(), params.len() as u64)?;
+    crate::limits::check_series_work(
+        "the Taylor series root",
+        order.into(),
+        params.len() as u64,
+        1,
+    )?;
     let (g, z, d) = prepare(f, x, params, point, root)?;
     let ring = f.ring().clone();
     let vars = g.ring().vars().clone();

@@ -117,6 +117,14 @@ pub fn perturb_command(args: &PerturbArgs) -> Result<(String, Value)> {
             "every parameter has a value: nothing to expand in",
         ));
     }
+    // checked once before any eigenvalue (their errors are reported per eigenvalue)
+    let n = model.a.rows() as u64;
+    crate::limits::check_series_work(
+        "the eigenvalue perturbation series",
+        args.order.into(),
+        params.len() as u64,
+        n * n,
+    )?;
     let ring = model.a.ring().clone();
     let entries = model
         .a

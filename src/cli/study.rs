@@ -288,6 +288,15 @@ pub fn build_stage(args: &CancellationInput) -> Result<(Stage, String)> {
             STAGES.join(", ")
         )));
     }
+    // the ladder reports a failure per rung; the order and its cost are checked once, here
+    if ["hensel", "hensel-series", "series-roots"].contains(&args.stage.as_str()) {
+        crate::limits::check_series_work(
+            &format!("the {} stage", args.stage),
+            args.order.into(),
+            args.params.len() as u64,
+            1,
+        )?;
+    }
     let poly = match &args.input {
         StudyInput::Paper => {
             return paper_stages(args.order)?

@@ -786,7 +786,8 @@ fn power_terms(p: &MultiPoly<RationalField>, n: u64, nvars: usize) -> f64 {
     let deg = p.total_degree().unwrap_or(0) as f64;
     let v = nvars as f64;
     let by_degree = log_binomial(nf * deg + v, v);
-    by_terms.min(by_degree).exp()
+    // a count of monomials: the nearest whole number (exp∘ln is off by a few ulps)
+    by_terms.min(by_degree).exp().round()
 }
 
 /// ln C(a, b) via lgamma-free Stirling-safe summation for moderate b.

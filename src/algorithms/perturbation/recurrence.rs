@@ -199,6 +199,7 @@ where
         "the eigenvalue perturbation series",
         order.into(),
         a_high.ring().vars().len() as u64,
+        (a_low.rows() as u64).pow(2),
     )?;
     let parts = homogeneous_parts(a_high)?;
     let sys = ShiftedSystem::new(a_low, zeta)?;
