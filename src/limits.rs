@@ -18,7 +18,7 @@
 //! | precision | 65536 bits | `--max-prec N` | `HENSEL_MAX_PREC` | every MPFR working precision (`--prec`, `--field mpfr:BITS`, ball fields, the automatic increase of `roots`) |
 //! | order | 1000 | `--max-order N` | `HENSEL_MAX_ORDER` | the order k of `hensel`, `series`, `perturb` and the studies |
 //! | matrix dimension | 100 | `--max-matrix-dim N` | `HENSEL_MAX_MATRIX_DIM` | the rows and columns of a matrix file (`charpoly --matrix`) |
-//! | estimated cost | 1000000000 | `--max-cost N` | `HENSEL_MAX_COST` | the estimated coefficient products of a computation, checked before it starts: a series built order by order to k in m parameters (Hensel lift, Taylor root, Hensel series) costs C(k + 2m + 1, 2m + 1), the perturbation of an n × n matrix n² times that, and an expanded power p^d of the parser terms(p^⌈d/2⌉) · terms(p^⌊d/2⌋) |
+//! | estimated cost | 200000000 (about 10 s) | `--max-cost N` | `HENSEL_MAX_COST` | the estimated coefficient products of a computation, checked before it starts: a series built order by order to k in m parameters (Hensel lift, Taylor root, Hensel series) costs C(k + 2m + 1, 2m + 1), the perturbation of an n × n matrix n² times that, and an expanded power p^d of the parser terms(p^⌈d/2⌉) · terms(p^⌊d/2⌋) |
 //!
 //! A value is a whole number (underscores allowed: `1_000_000`); `0` is refused.
 
@@ -104,7 +104,7 @@ impl Limit {
         }
     }
 
-    /// What it limits, for messages: "input size (bytes)", …
+    /// Its name in messages: "input size limit (bytes)", "order limit", …
     pub fn what(self) -> &'static str {
         match self {
             Limit::InputBytes => "input size limit (bytes)",
@@ -165,7 +165,7 @@ impl Limits {
         max_prec_bits: 1 << 16,
         max_order: 1000,
         max_matrix_dim: 100,
-        max_cost: 1_000_000_000,
+        max_cost: 200_000_000,
     };
 
     /// The value of one limit.

@@ -152,9 +152,10 @@ fn term_and_expansion_cost_limits() {
         ],
     );
     // (a+…+h)^20 has C(27, 20) = 888030 terms (within the term limit), but its last product
-    // multiplies two powers of C(17, 7) = 19448 terms: 3.78e8 coefficient products
+    // multiplies two powers of C(17, 7) = 19448 terms: 3.78e8 coefficient products, above
+    // the default cost limit 2·10^8 (it took 27 s and 318 MB before)
     assert_refused(
-        &["expand", "(a+b+c+d+e+f+g+h)^20", "--max-cost", "100000000"],
+        &["expand", "(a+b+c+d+e+f+g+h)^20"],
         &[],
         None,
         &["3.78e8", "cost limit", "--max-cost N", "HENSEL_MAX_COST=N"],
@@ -269,7 +270,7 @@ fn order_limit_for_every_command_with_an_order() {
 
 #[test]
 fn cost_limit_is_checked_before_the_lift_starts() {
-    // three parameters, order 62: C(69, 7) = 1078897248 > 10^9 coefficient products
+    // three parameters, order 48: C(55, 7) = 202927725 > 2·10^8 coefficient products
     let f = "X^2 - 1 - a - b - c";
     let series = |k: &'static str| {
         vec![
@@ -278,13 +279,13 @@ fn cost_limit_is_checked_before_the_lift_starts() {
     };
     let start = std::time::Instant::now();
     assert_refused(
-        &series("62"),
+        &series("48"),
         &[],
         None,
         &[
-            "order k = 62 in m = 3 parameters",
-            "1.079e9",
-            "cost limit (estimated coefficient products) 1000000000",
+            "order k = 48 in m = 3 parameters",
+            "2.029e8",
+            "cost limit (estimated coefficient products) 200000000",
             "--max-cost N",
             "HENSEL_MAX_COST=N",
         ],
@@ -299,13 +300,13 @@ fn cost_limit_is_checked_before_the_lift_starts() {
     );
     assert_passes(&series("4"), &[("HENSEL_MAX_COST", "330")], None);
     // the aircraft's perturbation: 9 × 9, two free parameters (alpha_m0 fixed by default);
-    // order 65 is 81 · C(70, 5) = 9.80e8, within the limit; order 66 is 81 · C(71, 5) =
-    // 1.0546e9 (refused at once, so only the refusal is run here)
+    // order 46 is 81 · C(51, 5) = 1.903e8, within the limit; order 47 is 81 · C(52, 5) =
+    // 2.105e8 (refused at once, so only the refusal is run here)
     assert_refused(
-        &["perturb", "--aircraft", "--order", "66"],
+        &["perturb", "--aircraft", "--order", "47"],
         &[],
         None,
-        &["81 · C(k + 2m + 1, 2m + 1)", "1.055e9"],
+        &["81 · C(k + 2m + 1, 2m + 1)", "2.105e8"],
     );
 }
 

@@ -179,19 +179,19 @@ fn series_work_estimates_at_the_boundary() {
         e.contains("order limit 1000") && e.contains("--max-order"),
         "{e}"
     );
-    // three parameters: C(k + 7, 7) is 969443904 at k = 61 and 1078897248 at k = 62, around
-    // the default cost limit 10^9
-    assert_eq!(series_work_cost(61, 3), 969_443_904.0);
-    assert!(check_series_work("the lift", 61, 3, 1).is_ok());
-    let e = check_series_work("the lift", 62, 3, 1)
+    // three parameters: C(k + 7, 7) is 177100560 at k = 47 and 202927725 at k = 48, around
+    // the default cost limit 2·10^8
+    assert_eq!(series_work_cost(47, 3), 177_100_560.0);
+    assert!(check_series_work("the lift", 47, 3, 1).is_ok());
+    let e = check_series_work("the lift", 48, 3, 1)
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("1.079e9") && e.contains("cost limit") && e.contains("HENSEL_MAX_COST"),
+        e.contains("2.029e8") && e.contains("cost limit") && e.contains("HENSEL_MAX_COST"),
         "{e}"
     );
-    // a factor (an 8 × 8 perturbation: 64 series products per order): k = 68 passes
-    // (64 · C(73, 5) = 9.61e8), k = 69 does not (64 · C(74, 5) = 1.03e9)
-    assert!(check_series_work("the perturbation", 68, 2, 64).is_ok());
-    assert!(check_series_work("the perturbation", 69, 2, 64).is_err());
+    // a factor (an 8 × 8 perturbation: 64 series products per order): k = 48 passes
+    // (64 · C(53, 5) = 1.837e8), k = 49 does not (64 · C(54, 5) = 2.024e8)
+    assert!(check_series_work("the perturbation", 48, 2, 64).is_ok());
+    assert!(check_series_work("the perturbation", 49, 2, 64).is_err());
 }

@@ -530,7 +530,8 @@ fn substitute_series<F: NumericField>(
 /// # Errors
 /// As [`newton_polygon`]; [`Error::DivisionByZero`] if a denominator vanishes identically
 /// (only through rounding). Over a ball field, [`Error::InsufficientPrecision`] when a
-/// discriminant term or a denominator to invert contains zero.
+/// discriminant term or a denominator to invert contains zero. [`Error::InvalidInput`] when
+/// the order or its estimated cost is above the limits ([`crate::limits::check_series_work`]).
 pub fn hensel_series<F: SquareRoots + NumericField>(
     f: &MultiPoly<F>,
     x: &str,

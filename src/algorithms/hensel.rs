@@ -206,7 +206,8 @@ fn univariate_to_multi<F: NumericField>(p: &DensePoly<F>, vars: &Vars) -> MultiP
 ///
 /// # Errors
 /// When a variable is neither X nor a parameter, F's leading coefficient in X is not a
-/// constant, the factors do not multiply to F(X, 0), or they are not coprime;
+/// constant, the factors do not multiply to F(X, 0), or they are not coprime, or the order
+/// or its estimated cost is above the limits ([`crate::limits::check_series_work`]);
 /// [`Error::InsufficientPrecision`] over a ball field when these cannot be decided.
 pub fn hensel_lift<F: NumericField>(
     f: &MultiPoly<F>,

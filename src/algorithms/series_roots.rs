@@ -186,7 +186,8 @@ fn prepare<F: NumericField>(
 /// ```
 ///
 /// # Errors
-/// When ζ is not a simple root of `F(X, u0)`, or a variable is neither X nor a parameter.
+/// When ζ is not a simple root of `F(X, u0)`, or a variable is neither X nor a parameter, or
+/// the order or its estimated cost is above the limits ([`crate::limits::check_series_work`]).
 pub fn taylor_root_newton<F: NumericField>(
     f: &MultiPoly<F>,
     x: &str,

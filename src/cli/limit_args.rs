@@ -33,7 +33,7 @@ pub struct LimitArgs {
     #[arg(long, global = true, value_name = "N", value_parser = parse_limit)]
     pub max_matrix_dim: Option<u64>,
     /// Largest estimated cost, in coefficient products, of a series computation checked
-    /// before it starts (default 1000000000; env HENSEL_MAX_COST).
+    /// before it starts (default 200000000; env HENSEL_MAX_COST).
     #[arg(long, global = true, value_name = "N", value_parser = parse_limit)]
     pub max_cost: Option<u64>,
 }

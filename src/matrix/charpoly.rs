@@ -28,7 +28,7 @@ use rug::Rational;
 /// ```
 /// use hensel_lab::matrix::{charpoly::check_charpoly_exponents, parse_matrix};
 /// // 2 × 2 with an entry of degree 2^24: the determinant has degree at most 2^25
-/// assert!(check_charpoly_exponents(&parse_matrix("2 2\nt^16777216, 1\n0, 1\n", None).unwrap()).is_ok());
+/// assert!(check_charpoly_exponents(&parse_matrix("2 2\n(t^4096)^4096, 1\n0, 1\n", None).unwrap()).is_ok());
 /// ```
 ///
 /// # Errors

@@ -951,8 +951,8 @@ impl<R: Ring> MultiPoly<R> {
     ///
     /// ```
     /// use hensel_lab::poly::{MAX_MONOMIAL_EXPONENT, parse_exact};
-    /// let half = parse_exact("x^16777216").unwrap().pow(128); // x^(2^31)
-    /// let below = half.try_mul(&parse_exact("x^16777216").unwrap().pow(127)).unwrap();
+    /// let half = parse_exact("(x^4096)^4096").unwrap().pow(128); // x^(2^31)
+    /// let below = half.try_mul(&parse_exact("(x^4096)^4096").unwrap().pow(127)).unwrap();
     /// assert_eq!(below.total_degree(), Some((1 << 31) + 127 * (1 << 24)));
     /// assert!(half.try_mul(&half).is_err()); // 2^32 > 2^32 - 1
     /// # assert_eq!(MAX_MONOMIAL_EXPONENT, (1 << 32) - 1);

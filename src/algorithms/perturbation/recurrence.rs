@@ -132,7 +132,8 @@ impl<F: NumericField> EigenSeries<F> {
 ///
 /// # Errors
 /// [`Error::InvalidInput`] for mismatched matrices, an `A_high` entry with a constant term,
-/// a ζ that is not an eigenvalue (exactly, over exact fields) or not a simple one;
+/// a ζ that is not an eigenvalue (exactly, over exact fields) or not a simple one, an order
+/// or estimated cost above the limits ([`crate::limits::check_series_work`]);
 /// [`Error::InsufficientPrecision`] when the precision cannot confirm ζ as an eigenvalue.
 pub fn eigen_perturbation<F: NumericField>(
     a_low: &Matrix<F>,
