@@ -17,7 +17,7 @@
 //! | terms | 2000000 | `--max-terms N` | `HENSEL_MAX_TERMS` | the estimated number of terms of an expanded power or product of the parser (a power `(x1+…+xn)^d` has C(n+d−1, d)) |
 //! | precision | 65536 bits | `--max-prec N` | `HENSEL_MAX_PREC` | every MPFR working precision (`--prec`, `--field mpfr:BITS`, ball fields, the automatic increase of `roots`) |
 //! | order | 1000 | `--max-order N` | `HENSEL_MAX_ORDER` | the order k of `hensel`, `series`, `perturb` and the studies |
-//! | matrix dimension | 100 | `--max-matrix-dim N` | `HENSEL_MAX_MATRIX_DIM` | the rows and columns of a matrix file (`charpoly --matrix`) |
+//! | matrix dimension | 64 | `--max-matrix-dim N` | `HENSEL_MAX_MATRIX_DIM` | the rows and columns of a matrix file (`charpoly --matrix`) |
 //! | estimated cost | 200000000 (about 10 s) | `--max-cost N` | `HENSEL_MAX_COST` | the estimated coefficient products of a computation, checked before it starts: a series built order by order to k in m parameters (Hensel lift, Taylor root, Hensel series) costs C(k + 2m + 1, 2m + 1), the perturbation of an n × n matrix n² times that, and an expanded power p^d of the parser terms(p^⌈d/2⌉) · terms(p^⌊d/2⌋) |
 //!
 //! A value is a whole number (underscores allowed: `1_000_000`); `0` is refused.
@@ -164,7 +164,7 @@ impl Limits {
         max_terms: 2_000_000,
         max_prec_bits: 1 << 16,
         max_order: 1000,
-        max_matrix_dim: 100,
+        max_matrix_dim: 64,
         max_cost: 200_000_000,
     };
 

@@ -321,7 +321,7 @@ fn matrix_dimension_limit() {
         None,
         &[
             "line 1",
-            "the matrix dimension (150×150) is 150, above the matrix dimension limit 100",
+            "the matrix dimension (150×150) is 150, above the matrix dimension limit 64",
             "--max-matrix-dim N",
             "HENSEL_MAX_MATRIX_DIM=N",
         ],

@@ -28,7 +28,7 @@ pub struct LimitArgs {
     /// HENSEL_MAX_ORDER).
     #[arg(long, global = true, value_name = "N", value_parser = parse_limit)]
     pub max_order: Option<u64>,
-    /// Largest number of rows or columns of a matrix file (default 100; env
+    /// Largest number of rows or columns of a matrix file (default 64; env
     /// HENSEL_MAX_MATRIX_DIM).
     #[arg(long, global = true, value_name = "N", value_parser = parse_limit)]
     pub max_matrix_dim: Option<u64>,

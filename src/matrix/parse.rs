@@ -8,7 +8,7 @@ use crate::domain::RationalField;
 use crate::error::{Error, Result};
 use crate::poly::{MultiPoly, MultiPolyRing, Vars, parse_exact};
 
-/// Largest dimension a matrix file may ever declare; the limit in force, default 100, is
+/// Largest dimension a matrix file may ever declare; the limit in force, default 64, is
 /// [`crate::limits::Limits::max_matrix_dim`] (`--max-matrix-dim`, `HENSEL_MAX_MATRIX_DIM`),
 /// which can be raised up to this.
 pub const MAX_DIMENSION: usize = 2000;
