@@ -53,6 +53,7 @@ pub mod cli;
 pub mod domain;
 pub mod encode;
 pub mod error;
+pub mod limits;
 pub mod matrix;
 pub mod model;
 pub mod poly;

@@ -530,13 +530,15 @@ fn substitute_series<F: NumericField>(
 /// # Errors
 /// As [`newton_polygon`]; [`Error::DivisionByZero`] if a denominator vanishes identically
 /// (only through rounding). Over a ball field, [`Error::InsufficientPrecision`] when a
-/// discriminant term or a denominator to invert contains zero.
+/// discriminant term or a denominator to invert contains zero. [`Error::InvalidInput`] when
+/// the order or its estimated cost is above the limits ([`crate::limits::check_series_work`]).
 pub fn hensel_series<F: SquareRoots + NumericField>(
     f: &MultiPoly<F>,
     x: &str,
     params: &[&str],
     order: usize,
 ) -> Result<HenselSeries<F>> {
+    crate::limits::check_series_work("the Hensel series", order as u64, params.len() as u64, 1)?;
     let polygon = newton_polygon(f, x, params)?;
     let (f, _) = aligned(f, x, params)?;
     let ring = f.ring().clone();

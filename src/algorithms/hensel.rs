@@ -206,7 +206,8 @@ fn univariate_to_multi<F: NumericField>(p: &DensePoly<F>, vars: &Vars) -> MultiP
 ///
 /// # Errors
 /// When a variable is neither X nor a parameter, F's leading coefficient in X is not a
-/// constant, the factors do not multiply to F(X, 0), or they are not coprime;
+/// constant, the factors do not multiply to F(X, 0), or they are not coprime, or the order
+/// or its estimated cost is above the limits ([`crate::limits::check_series_work`]);
 /// [`Error::InsufficientPrecision`] over a ball field when these cannot be decided.
 pub fn hensel_lift<F: NumericField>(
     f: &MultiPoly<F>,
@@ -216,6 +217,12 @@ pub fn hensel_lift<F: NumericField>(
     order: u32,
     test: &ZeroTest,
 ) -> Result<HenselLift<F>> {
+    crate::limits::check_series_work(
+        "the Hensel lift",
+        order.into(),
+        params.len() as u64,
+        factors.len() as u64,
+    )?;
     let ring = f.ring().clone();
     let (vars, f) = in_main_and_params(f, x, params)?;
     let u = f.to_univariate(0);

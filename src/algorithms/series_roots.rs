@@ -186,7 +186,8 @@ fn prepare<F: NumericField>(
 /// ```
 ///
 /// # Errors
-/// When ζ is not a simple root of `F(X, u0)`, or a variable is neither X nor a parameter.
+/// When ζ is not a simple root of `F(X, u0)`, or a variable is neither X nor a parameter, or
+/// the order or its estimated cost is above the limits ([`crate::limits::check_series_work`]).
 pub fn taylor_root_newton<F: NumericField>(
     f: &MultiPoly<F>,
     x: &str,
@@ -195,6 +196,12 @@ pub fn taylor_root_newton<F: NumericField>(
     root: &F::Element,
     order: u32,
 ) -> Result<TaylorRoot<F>> {
+    crate::limits::check_series_work(
+        "the Taylor series root",
+        order.into(),
+        params.len() as u64,
+        1,
+    )?;
     let (g, z, d) = prepare(f, x, params, point, root)?;
     let ring = f.ring().clone();
     let vars = g.ring().vars().clone();
@@ -237,6 +244,12 @@ pub fn taylor_root_lifting<F: NumericField>(
     root: &F::Element,
     order: u32,
 ) -> Result<TaylorRoot<F>> {
+    crate::limits::check_series_work(
+        "the Taylor series root",
+        order.into(),
+        params.len() as u64,
+        1,
+    )?;
     let (g, z, d) = prepare(f, x, params, point, root)?;
     let ring = f.ring().clone();
     let vars = g.ring().vars().clone();

@@ -5,7 +5,7 @@
 
 use super::OutputArgs;
 use super::output::{emit, emit_parse_error};
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 /// Exact and arbitrary-precision computer algebra at singular points.
 #[derive(Parser, Debug)]
@@ -14,6 +14,9 @@ pub struct Cli {
     /// The subcommand.
     #[command(subcommand)]
     pub command: Command,
+    /// The resource limits (global flags; see [`crate::limits`]).
+    #[command(flatten)]
+    pub limits: super::LimitArgs,
 }
 
 /// The subcommands.
@@ -68,26 +71,33 @@ pub enum Command {
     Charpoly(super::CharpolyArgs),
 }
 
-/// Runs the command; returns its result and where it prints.
+/// Runs the command once `ready` (the limits are installed and the requested precision
+/// checked) is `Ok`; returns its result and where it prints.
 fn dispatch(
     command: &Command,
+    ready: crate::Result<()>,
 ) -> (
     crate::Result<(String, serde_json::Value)>,
     super::OutputArgs,
 ) {
+    macro_rules! go {
+        ($run:expr, $output:expr) => {
+            (ready.and_then(|()| $run), $output)
+        };
+    }
     match command {
-        Command::Expand(a) => (super::expand_command(a), a.output),
-        Command::Model(a) => (super::model_command(a), a.output),
-        Command::Series(a) => (super::series_command(a), a.output),
-        Command::Reproduce(a) => (super::reproduce_command(a), a.output),
-        Command::Study { command } => (super::study_command(command), command.output()),
-        Command::Hensel(a) => (super::hensel_command(a), a.output),
-        Command::HenselSeries(a) => (super::hensel_series_command(a), a.output),
-        Command::Perturb(a) => (super::perturb_command(a), a.output),
-        Command::Sqf(a) => (super::sqf_command(a), a.output),
-        Command::Gcd(a) => (super::gcd_command(a), a.output),
-        Command::Roots(a) => (super::roots_command(a), a.output),
-        Command::Charpoly(a) => (super::charpoly_command(a), a.output),
+        Command::Expand(a) => go!(super::expand_command(a), a.output),
+        Command::Model(a) => go!(super::model_command(a), a.output),
+        Command::Series(a) => go!(super::series_command(a), a.output),
+        Command::Reproduce(a) => go!(super::reproduce_command(a), a.output),
+        Command::Study { command } => go!(super::study_command(command), command.output()),
+        Command::Hensel(a) => go!(super::hensel_command(a), a.output),
+        Command::HenselSeries(a) => go!(super::hensel_series_command(a), a.output),
+        Command::Perturb(a) => go!(super::perturb_command(a), a.output),
+        Command::Sqf(a) => go!(super::sqf_command(a), a.output),
+        Command::Gcd(a) => go!(super::gcd_command(a), a.output),
+        Command::Roots(a) => go!(super::roots_command(a), a.output),
+        Command::Charpoly(a) => go!(super::charpoly_command(a), a.output),
     }
 }
 
@@ -125,9 +135,16 @@ where
     I: IntoIterator<Item = T>,
     T: Into<std::ffi::OsString> + Clone,
 {
-    match Cli::try_parse_from(argv) {
-        Ok(args) => {
-            let (result, output) = dispatch(&args.command);
+    let parsed = Cli::command()
+        .try_get_matches_from(argv)
+        .and_then(|m| Cli::from_arg_matches(&m).map(|args| (m, args)));
+    match parsed {
+        Ok((matches, args)) => {
+            let ready = args
+                .limits
+                .install()
+                .and_then(|_| super::check_requested_precision(&matches));
+            let (result, output) = dispatch(&args.command, ready);
             Outcome::Ran { result, output }
         }
         Err(e) => Outcome::Usage(e),

@@ -61,7 +61,7 @@ pub use exact_number::{parse_gaussian, parse_rational, read_gaussian, read_ratio
 pub use f64_field::F64Field;
 pub use field_spec::FieldSpec;
 pub use magnitude::Magnitude;
-pub use mpfr::MpfrField;
+pub use mpfr::{MAX_PREC as MPFR_MAX_PREC, MpfrField};
 pub use num_rational::BigRationalField;
 pub use rational::{RationalField, parse_decimal, rational_to_decimal};
 pub use sqrt::SquareRoots;

@@ -132,7 +132,8 @@ impl<F: NumericField> EigenSeries<F> {
 ///
 /// # Errors
 /// [`Error::InvalidInput`] for mismatched matrices, an `A_high` entry with a constant term,
-/// a ζ that is not an eigenvalue (exactly, over exact fields) or not a simple one;
+/// a ζ that is not an eigenvalue (exactly, over exact fields) or not a simple one, an order
+/// or estimated cost above the limits ([`crate::limits::check_series_work`]);
 /// [`Error::InsufficientPrecision`] when the precision cannot confirm ζ as an eigenvalue.
 pub fn eigen_perturbation<F: NumericField>(
     a_low: &Matrix<F>,
@@ -195,6 +196,12 @@ where
     S: FnMut(&OrderStep<'_, F>) -> Result<Vec<MultiPoly<F>>>,
 {
     check_shapes(a_low, a_high)?;
+    crate::limits::check_series_work(
+        "the eigenvalue perturbation series",
+        order.into(),
+        a_high.ring().vars().len() as u64,
+        (a_low.rows() as u64).pow(2),
+    )?;
     let parts = homogeneous_parts(a_high)?;
     let sys = ShiftedSystem::new(a_low, zeta)?;
     let f = a_low.ring().clone();
