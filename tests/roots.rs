@@ -150,8 +150,14 @@ fn check_against_known(set: &RootSet, known: &[Known], check_digits: bool) {
             k.re, k.im
         );
     }
-    for w in set.roots.windows(2) {
-        assert!(w[0].re <= w[1].re, "sorted by real part");
+    // the canonical order: the proved-real roots first, ascending
+    let reals = set.roots.iter().take_while(|r| r.is_real).count();
+    assert!(
+        set.roots[reals..].iter().all(|r| !r.is_real),
+        "real roots first: {set:#?}"
+    );
+    for w in set.roots[..reals].windows(2) {
+        assert!(w[0].re <= w[1].re, "real roots ascending");
     }
     for r in &set.roots {
         let inside: Vec<&Known> = known.iter().filter(|k| r.contains(&k.re, &k.im)).collect();

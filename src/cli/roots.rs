@@ -73,6 +73,12 @@ fn gaussian_parts(
 /// Runs `roots`; JSON `{"precision_bits", "roots": [{"re", "im", "radius", "multiplicity",
 /// "kind", "is_real", "certified_digits", "certified"}], ...}`.
 ///
+/// Every disc is printed by [`RootSet::printed`]: `re`, `im` and `radius` are decimal strings
+/// whose exact values form a disc that contains the roots it claims (the radius is widened
+/// by the decimal rounding of the centre and rounded up); `certified_digits` is the floor
+/// of the digits that printed disc certifies, or `"exact"`. The roots are in the canonical
+/// order of [`crate::algorithms::roots::sort_canonical`].
+///
 /// # Errors
 /// Parse errors, several variables without `--var`, the zero polynomial.
 pub fn roots_command(args: &RootsArgs) -> Result<(String, Value)> {
@@ -124,20 +130,18 @@ pub fn roots_command(args: &RootsArgs) -> Result<(String, Value)> {
             "exact input; precision increased until the digits are certified".into(),
         )
     };
-    let roots: Vec<Value> = set
-        .roots
+    let printed = set.printed()?;
+    let roots: Vec<Value> = printed
         .iter()
         .map(|r| {
-            let digits = r.certified_digits.clamp(0.0, 1e6);
-            let shown = (digits.ceil() as usize + 3).clamp(17, (set.precision_bits as f64 * std::f64::consts::LOG10_2) as usize + 2);
             json!({
-                "re": r.re.to_string_radix(10, Some(shown)),
-                "im": r.im.to_string_radix(10, Some(shown)),
-                "radius": r.radius.to_string(),
+                "re": r.disc.re,
+                "im": r.disc.im,
+                "radius": r.disc.radius,
                 "multiplicity": r.multiplicity,
                 "kind": match r.kind { RootKind::Isolated => "isolated", RootKind::Cluster => "cluster" },
                 "is_real": r.is_real,
-                "certified_digits": if r.certified_digits.is_finite() { json!(format!("{:.1}", r.certified_digits)) } else { json!("exact") },
+                "certified_digits": r.digits().to_string(),
                 "certified": r.certified,
             })
         })
@@ -147,7 +151,7 @@ pub fn roots_command(args: &RootsArgs) -> Result<(String, Value)> {
         "degree": set.count(),
         "precision_bits": set.precision_bits,
         "target_digits": set.target_digits,
-        "all_certified": set.all_certified(),
+        "all_certified": printed.iter().all(|r| r.certified),
         "method": mode,
         "roots": roots,
     });

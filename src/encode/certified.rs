@@ -18,9 +18,39 @@
 //! assert_eq!(c.radius, "9.09091e-32");
 //! ```
 
-use super::number::{MEASURE_DIGITS, Rounding, magnitude_sci, rational_sci};
+use super::number::{MEASURE_DIGITS, Rounding, magnitude_sci, rational_decimal};
 use crate::domain::Magnitude;
-use rug::Rational;
+use rug::{Integer, Rational};
+
+/// How many significant decimal digits a printed disc certifies for every point in it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum CertifiedDigits {
+    /// At least this many: `radius / (|centre| − radius) ≤ 10^-d`, a floor (never rounded
+    /// up); 0 when the disc reaches the origin.
+    AtLeast(u32),
+    /// The radius is zero: the centre is the value.
+    Exact,
+}
+
+impl CertifiedDigits {
+    /// True when at least `target` digits are certified.
+    pub fn reaches(self, target: u32) -> bool {
+        match self {
+            CertifiedDigits::Exact => true,
+            CertifiedDigits::AtLeast(d) => d >= target,
+        }
+    }
+}
+
+impl std::fmt::Display for CertifiedDigits {
+    /// `"exact"` or the floor, e.g. `"30"`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CertifiedDigits::Exact => f.write_str("exact"),
+            CertifiedDigits::AtLeast(d) => write!(f, "{d}"),
+        }
+    }
+}
 
 /// A printed disc `|z − (re + i·im)| ≤ radius`: every string is a decimal that, read back
 /// exactly, gives a disc containing the binary one.
@@ -32,6 +62,9 @@ pub struct PrintedDisc {
     pub im: String,
     /// The radius, widened by the decimal rounding of the centre and rounded upward.
     pub radius: String,
+    /// The relative accuracy the printed disc certifies, computed exactly from the printed
+    /// decimals.
+    pub digits: CertifiedDigits,
 }
 
 /// A printed ball `|x − mid| ≤ radius` (see [`PrintedDisc`]).
@@ -43,41 +76,108 @@ pub struct PrintedBall {
     pub radius: String,
 }
 
-/// The exact value of a decimal string written by [`rational_sci`].
-fn read_back(s: &str) -> Rational {
-    let parsed = match s.strip_prefix('-') {
-        Some(rest) => crate::domain::parse_decimal(rest).map(|q| -q),
-        None => crate::domain::parse_decimal(s),
+impl std::fmt::Display for PrintedBall {
+    /// `mid ± radius`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} ± {}", self.mid, self.radius)
+    }
+}
+
+/// The exact value of a decimal in this module's scientific form (`[-]d[.ddd]e[-]N` or `0`);
+/// `None` for `inf`/`nan`.
+fn scientific_value(s: &str) -> Option<Rational> {
+    let (negative, body) = match s.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, s),
     };
-    // rational_sci writes only what parse_decimal reads
-    parsed.unwrap_or_else(|e| unreachable!("encode::number wrote an unreadable decimal: {e}"))
+    if body == "0" {
+        return Some(Rational::new());
+    }
+    let (mant, exp) = body.split_once('e')?;
+    let exp: i64 = exp.parse().ok()?;
+    let (int_part, frac_part) = mant.split_once('.').unwrap_or((mant, ""));
+    let digits: Integer = format!("{int_part}{frac_part}").parse().ok()?;
+    let shift = exp - frac_part.len() as i64;
+    let ten = Integer::from(Integer::u_pow_u(10, shift.unsigned_abs().try_into().ok()?));
+    let v = if shift >= 0 {
+        Rational::from(digits * ten)
+    } else {
+        Rational::from((digits, ten))
+    };
+    Some(if negative { -v } else { v })
 }
 
 /// `x` printed to `digits` significant digits and the exact size of the move.
-fn print_with_move(x: &Rational, digits: usize) -> (String, Magnitude) {
-    let s = rational_sci(x, digits, Rounding::Nearest);
-    let moved = Rational::from(&read_back(&s) - x);
-    (s, Magnitude::from_rational_up(&moved))
+fn print_with_move(x: &Rational, digits: usize) -> (String, Rational, Magnitude) {
+    let (s, printed) = rational_decimal(x, digits, Rounding::Nearest);
+    let moved = Rational::from(&printed - x);
+    (s, printed, Magnitude::from_rational_up(&moved))
+}
+
+/// The digits certified by the disc `|z − (re + i·im)| ≤ r` (exact rationals): the largest
+/// `d` with `r·(10^d + 1) ≤ |re + i·im|`, i.e. `r / (|c| − r) ≤ 10^-d`.
+///
+/// ```
+/// use hensel_lab::encode::certified::{CertifiedDigits, relative_digits};
+/// use rug::Rational;
+/// // |c| = 1, r = 1/1001: r·(10^3 + 1) = 1 ≤ 1, but r·(10^4 + 1) > 1
+/// let d = relative_digits(&1.into(), &0.into(), &Rational::from((1, 1001)));
+/// assert_eq!(d, CertifiedDigits::AtLeast(3));
+/// assert_eq!(relative_digits(&1.into(), &0.into(), &0.into()), CertifiedDigits::Exact);
+/// ```
+pub fn relative_digits(re: &Rational, im: &Rational, r: &Rational) -> CertifiedDigits {
+    if *r.numer() == 0 {
+        return CertifiedDigits::Exact;
+    }
+    let c2 = Rational::from(re * re) + Rational::from(im * im);
+    let r2 = Rational::from(r * r);
+    let holds = |d: u32| {
+        let t = Rational::from(Integer::from(Integer::u_pow_u(10, d)) + 1u32);
+        Rational::from(&t * &t) * &r2 <= c2
+    };
+    if !holds(0) {
+        return CertifiedDigits::AtLeast(0);
+    }
+    // estimate from the sizes, then settle exactly
+    let est = (Magnitude::from_rational(&c2).log10() - Magnitude::from_rational(&r2).log10()) / 2.0;
+    let mut d = if est.is_finite() {
+        est.floor().clamp(0.0, f64::from(u32::MAX - 1)) as u32
+    } else {
+        0
+    };
+    while d > 0 && !holds(d) {
+        d -= 1;
+    }
+    while holds(d + 1) {
+        d += 1;
+    }
+    CertifiedDigits::AtLeast(d)
 }
 
 /// The disc `|z − (re + i·im)| ≤ radius` printed with `digits` significant digits in each
 /// part of the centre and [`MEASURE_DIGITS`] in the radius, rounded up after adding the
 /// moves of both parts (`|Δ| ≤ |Δre| + |Δim|`).
 pub fn disc(re: &Rational, im: &Rational, radius: Magnitude, digits: usize) -> PrintedDisc {
-    let (re_s, d_re) = print_with_move(re, digits);
-    let (im_s, d_im) = print_with_move(im, digits);
+    let (re_s, re_v, d_re) = print_with_move(re, digits);
+    let (im_s, im_v, d_im) = print_with_move(im, digits);
     let widened = radius.add_up(d_re).add_up(d_im);
+    let radius = magnitude_sci(widened, MEASURE_DIGITS, Rounding::Up);
+    let digits = match scientific_value(&radius) {
+        Some(r) => relative_digits(&re_v, &im_v, &r),
+        None => CertifiedDigits::AtLeast(0), // an infinite radius certifies nothing
+    };
     PrintedDisc {
         re: re_s,
         im: im_s,
-        radius: magnitude_sci(widened, MEASURE_DIGITS, Rounding::Up),
+        radius,
+        digits,
     }
 }
 
 /// The ball `|x − mid| ≤ radius` printed with `digits` significant digits in the midpoint
 /// (see [`disc`]).
 pub fn ball(mid: &Rational, radius: Magnitude, digits: usize) -> PrintedBall {
-    let (mid_s, moved) = print_with_move(mid, digits);
+    let (mid_s, _, moved) = print_with_move(mid, digits);
     PrintedBall {
         mid: mid_s,
         radius: magnitude_sci(radius.add_up(moved), MEASURE_DIGITS, Rounding::Up),
@@ -87,6 +187,14 @@ pub fn ball(mid: &Rational, radius: Magnitude, digits: usize) -> PrintedBall {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn read_back(s: &str) -> Rational {
+        let parsed = match s.strip_prefix('-') {
+            Some(rest) => crate::domain::parse_decimal(rest).map(|q| -q),
+            None => crate::domain::parse_decimal(s),
+        };
+        parsed.unwrap()
+    }
 
     #[test]
     fn printed_discs_contain_the_binary_disc() {

@@ -148,8 +148,25 @@ fn pow10(k: i64) -> Rational {
 /// Never for ordinary values; the decimal exponent of `q` must fit the `u32` exponents of
 /// the powers of ten (|q| between 10^-4294967295 and 10^4294967295).
 pub fn rational_sci(q: &Rational, digits: usize, rounding: Rounding) -> String {
+    rational_decimal(q, digits, rounding).0
+}
+
+/// [`rational_sci`] and the exact value of the printed decimal (what the string reads back
+/// to), computed without parsing the string.
+///
+/// ```
+/// use hensel_lab::encode::number::{Rounding, rational_decimal};
+/// use rug::Rational;
+/// let (s, v) = rational_decimal(&Rational::from((2, 3)), 3, Rounding::Nearest);
+/// assert_eq!(s, "6.67e-1");
+/// assert_eq!(v, Rational::from((667, 1000)));
+/// ```
+///
+/// # Panics
+/// As [`rational_sci`].
+pub fn rational_decimal(q: &Rational, digits: usize, rounding: Rounding) -> (String, Rational) {
     if *q.numer() == 0 {
-        return "0".into();
+        return ("0".into(), Rational::new());
     }
     let digits = digits.max(1);
     let negative = *q.numer() < 0;
@@ -185,7 +202,11 @@ pub fn rational_sci(q: &Rational, digits: usize, rounding: Rounding) -> String {
         n /= 10u32;
         e += 1;
     }
-    scientific(negative, &n.to_string(), e)
+    let mut value = Rational::from(n.clone()) * pow10(e + 1 - digits as i64);
+    if negative {
+        value = -value;
+    }
+    (scientific(negative, &n.to_string(), e), value)
 }
 
 /// A magnitude in decimal with `digits` significant digits, rounded as asked; its exponent is

@@ -226,10 +226,6 @@ pub(super) fn to_roots(discs: Vec<Disc>, target: u32) -> Vec<Root> {
             }
         })
         .collect();
-    roots.sort_by(|a, b| {
-        a.re.partial_cmp(&b.re)
-            .unwrap_or(Ordering::Equal)
-            .then(a.im.partial_cmp(&b.im).unwrap_or(Ordering::Equal))
-    });
+    sort_canonical(&mut roots);
     roots
 }

@@ -3,6 +3,10 @@
 
 use super::*;
 
+/// Certified digits required beyond the target, so that the printed disc (its centre rounded
+/// to decimal, its radius widened and rounded up) still reaches the target.
+const PRINT_MARGIN_DIGITS: f64 = 0.01;
+
 /// Resolved options.
 pub(super) struct Plan {
     pub(super) digits: u32,
@@ -160,7 +164,10 @@ pub(super) fn escalate(
             f.done = true;
         }
         for d in &merged {
-            let ok = d.isolated && disc_digits(&d.centre, d.radius) >= f64::from(plan.digits);
+            // the margin covers the decimal printing of the disc (see `printed`): a disc
+            // accepted here still certifies the target once printed
+            let ok = d.isolated
+                && disc_digits(&d.centre, d.radius) >= f64::from(plan.digits) + PRINT_MARGIN_DIGITS;
             if !ok {
                 for &s in &d.sources {
                     if let Some(f) = factors.get_mut(s) {

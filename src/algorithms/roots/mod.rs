@@ -86,17 +86,20 @@ use crate::domain::{
 use crate::error::{Error, Result};
 use crate::poly::DensePoly;
 use rug::{Complex, Float, Rational};
-use std::cmp::Ordering;
 
 mod aberth;
 mod certify;
 mod discs;
 mod escalate;
+mod order;
+mod printed;
 
 pub use aberth::{AberthOutcome, aberth, initial_approximations};
 use certify::*;
 use discs::*;
 use escalate::*;
+pub use order::sort_canonical;
+pub use printed::{PrintedRoot, centre_digits};
 
 /// Largest number of requested digits accepted by the drivers (bounded work).
 pub const MAX_DIGITS: u32 = 100_000;
@@ -190,7 +193,9 @@ impl Root {
 }
 
 /// The roots of a polynomial: pairwise disjoint discs whose multiplicities add up to the
-/// degree, sorted by real part, then imaginary part.
+/// degree, in the canonical order of [`sort_canonical`] (real roots ascending, then the
+/// others by real part, a conjugate pair with the negative imaginary part first), which is
+/// the same at every precision.
 #[derive(Clone, Debug)]
 pub struct RootSet {
     /// The highest working precision used, in bits (53 for the f64 drivers).
