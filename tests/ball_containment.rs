@@ -540,14 +540,23 @@ fn accuracy_and_printing() {
     assert_eq!(&back, x.mid());
     let s = x.to_string_with_radius();
     let (mid, rad) = s.split_once(" ± ").unwrap();
-    assert_eq!(mid, text);
-    // the printed radius is an upper bound of the radius
+    // the printed midpoint reads back to the same bits
+    let mid_back = Float::with_val(100, Float::parse(mid).unwrap());
+    assert_eq!(&mid_back, x.mid());
+    // the printed radius covers the radius and the decimal move of the midpoint: the
+    // printed ball contains the binary one
     let printed = hensel_lab::domain::parse_decimal(rad).unwrap();
-    assert!(printed >= x.rad().to_rational().unwrap());
+    let mid_exact = hensel_lab::domain::parse_decimal(mid).unwrap();
+    let moved = Rational::from(&mid_exact - &x.mid().to_rational().unwrap()).abs();
+    assert!(printed >= x.rad().to_rational().unwrap() + moved);
     let g = BallF64Field;
     let y = g.from_rational(&Rational::from((1, 10)));
     assert_eq!(g.to_string(&y), "0.1");
-    assert!(y.to_string_with_radius().starts_with("0.1 ± "));
+    // 17 digits of the f64 nearest 1/10 (0.1000000000000000055511...)
+    assert!(
+        y.to_string_with_radius()
+            .starts_with("1.0000000000000001e-1 ± ")
+    );
     assert!((50.0..=60.0).contains(&y.relative_accuracy_bits()));
 }
 

@@ -9,6 +9,7 @@ use crate::domain::{
     BallF64Field, BallMpfrField, ConvertExact, F64Field, Magnitude, MpfrField, RationalField, Ring,
     ZeroTest,
 };
+use crate::encode::certified::{PrintedBall, element_ball};
 use crate::error::{Error, Result};
 use crate::poly::substitute_values;
 use crate::poly::{DensePoly, MultiPoly, ParseOptions, Vars, parse_exact, parse_with};
@@ -152,7 +153,8 @@ pub struct HenselInput {
     pub order: u32,
     /// Keep the first factor only modulo (X, u)^(k+1).
     pub joint_truncation: bool,
-    /// The field (`q`, `f64`, `mpfr:BITS`).
+    /// The field (`q`, `f64`, `mpfr:BITS`, `ball:BITS`, `ball-f64`; over the ball fields the
+    /// output adds every coefficient as a printed ball, `factor_balls`).
     pub field: FieldSpec,
 }
 
@@ -244,7 +246,7 @@ fn render<F: ConvertExact>(
         factors[0] = factors[0].filter_terms(|e| e.iter().map(|&d| d as u64).sum::<u64>() <= k);
     }
     let strings: Vec<String> = factors.iter().map(|g| g.to_string()).collect();
-    let value = json!({
+    let mut value = json!({
         "field": field.name(),
         "order": args.order,
         "factors": strings,
@@ -266,6 +268,33 @@ fn render<F: ConvertExact>(
         text += &format!("G{} = {s}\n", i + 1);
     }
     text += &format!("initial defect {}", lift.initial_defect.max(defect));
+    if matches!(args.field, FieldSpec::BallMpfr(_) | FieldSpec::BallF64) {
+        // the factors above print midpoints; the balls are the certified statement
+        let mut all = Vec::with_capacity(factors.len());
+        for (i, g) in factors.iter().enumerate() {
+            let names: Vec<String> = g.vars().names().to_vec();
+            let mut balls = Vec::new();
+            text += &format!("\nG{} as balls:", i + 1);
+            for (e, c) in g.terms().rev() {
+                let monomial = crate::poly::display_monomial(&names, e);
+                let b = match element_ball(field, c) {
+                    Ok(b) => b,
+                    // a non-finite midpoint: the ball is everything
+                    Err(_) => PrintedBall {
+                        mid: field.to_string(c),
+                        radius: "inf".into(),
+                    },
+                };
+                text += &format!(
+                    "\n  {:>16}  {b}",
+                    if monomial.is_empty() { "1" } else { &monomial }
+                );
+                balls.push(json!({"monomial": monomial, "mid": b.mid, "radius": b.radius}));
+            }
+            all.push(Value::Array(balls));
+        }
+        value["factor_balls"] = Value::Array(all);
+    }
     (text, value)
 }
 

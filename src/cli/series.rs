@@ -12,6 +12,7 @@ use crate::domain::{
     BallF64Field, BallMpfrField, ComplexF64Field, ComplexField, ComplexMpfrField, ConvertExact,
     F64Field, Magnitude, MpfrField, NumericRing, RationalField, RealField, Ring,
 };
+use crate::encode::certified::element_ball;
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, ParseOptions, display_monomial, parse_with};
 use crate::poly::{parse_assignments, substitute_values};
@@ -420,11 +421,28 @@ fn run<F: ConvertExact>(
         .norm_max();
     let poly = newton.series.to_poly();
     let names: Vec<String> = poly.vars().names().to_vec();
-    let terms: Vec<Value> = poly
-        .terms()
-        .rev()
-        .map(|(e, c)| json!({"monomial": display_monomial(&names, e), "degree": e.iter().sum::<u32>(), "coeff": field.to_string(c)}))
-        .collect();
+    // over the ball fields every value is printed with its radius (a decimal statement that
+    // holds, see encode::certified); the other fields print point values
+    let balls = matches!(args.field, FieldSpec::BallMpfr(_) | FieldSpec::BallF64);
+    let element = |c: &F::Element| -> Result<(String, Option<String>)> {
+        if balls {
+            let b = element_ball(field, c)?;
+            Ok((b.mid, Some(b.radius)))
+        } else {
+            Ok((field.to_string(c), None))
+        }
+    };
+    let mut terms: Vec<Value> = Vec::new();
+    for (e, c) in poly.terms().rev() {
+        let (coeff, radius) = element(c)?;
+        let mut t = json!({"monomial": display_monomial(&names, e), "degree": e.iter().sum::<u32>(), "coeff": coeff});
+        if let Some(r) = radius {
+            t["radius"] = json!(r);
+        }
+        terms.push(t);
+    }
+    let (root_text, root_radius) = element(&newton.root)?;
+    let (derivative_text, derivative_radius) = element(&newton.derivative)?;
     let norms = degree_norms(&newton.series);
     let l1: Vec<Magnitude> = norms.iter().map(|n| n.1).collect();
     let radius = radius_estimate(&l1);
@@ -444,8 +462,8 @@ fn run<F: ConvertExact>(
     let mut value = json!({
         "field": field.name(),
         "precision_bits": args.field.precision_bits(),
-        "root": field.to_string(&newton.root),
-        "derivative_at_root": field.to_string(&newton.derivative),
+        "root": root_text,
+        "derivative_at_root": derivative_text,
         "params": params,
         "point": args.point.iter().map(|q| q.to_string()).collect::<Vec<_>>(),
         "order": args.order,
@@ -458,6 +476,10 @@ fn run<F: ConvertExact>(
         "cross_check": {"method": "term-by-term lifting", "max_difference": diff.to_string()},
         "newton_time_seconds": elapsed.as_secs_f64(),
     });
+    if let (Some(r), Some(d)) = (root_radius, derivative_radius) {
+        value["root_radius"] = json!(r);
+        value["derivative_at_root_radius"] = json!(d);
+    }
     if let Some(at) = &args.verdict_at {
         value["verdict"] = verdict(field, args, params, &newton.series, at)?;
     }
@@ -545,9 +567,14 @@ fn verdict<F: ConvertExact>(
 }
 
 fn render_text(v: &Value) -> String {
+    // a ball value prints as `mid ± radius`
+    let with_radius = |x: &Value, r: &Value| match r.as_str() {
+        Some(r) => format!("{} ± {r}", x.as_str().unwrap_or("")),
+        None => x.as_str().unwrap_or("").to_string(),
+    };
     let mut s = format!(
         "root {} ({}), order {}\n",
-        v["root"].as_str().unwrap_or(""),
+        with_radius(&v["root"], &v["root_radius"]),
         v["field"].as_str().unwrap_or(""),
         v["order"]
     );
@@ -556,7 +583,7 @@ fn render_text(v: &Value) -> String {
         s += &format!(
             "  {:>24}  {}\n",
             if m.is_empty() { "1" } else { m },
-            t["coeff"].as_str().unwrap_or("")
+            with_radius(&t["coeff"], &t["radius"])
         );
     }
     s += &format!("radius estimate (l1 norms): {}\n", v["radius_estimate"]);

@@ -54,9 +54,8 @@ pub use driver::with_increasing_precision;
 pub use f64_ball::{BallF64Field, F64Ball};
 pub use mpfr_ball::{BallMpfrField, MpfrBall};
 
-use super::{Magnitude, tidy_float_string};
+use super::Magnitude;
 use rug::Rational;
-use rug::float::Round;
 
 /// Radius sums that stay exact when one term is zero ([`Magnitude::add_up`] always widens,
 /// which would make `−(−a)` or `|a|` grow the radius of an exact-op result).
@@ -75,27 +74,6 @@ impl RadiusSum for Magnitude {
             self.add_up(other)
         }
     }
-}
-
-/// `mid ± rad` with the radius printed upward-rounded to 3 significant digits.
-fn with_radius(mid: &str, rad: Magnitude) -> String {
-    format!("{mid} ± {}", radius_string_up(rad))
-}
-
-/// The radius in decimal, 3 significant digits, rounded **up** (a printed radius never
-/// understates the enclosure).
-fn radius_string_up(rad: Magnitude) -> String {
-    if rad.is_zero() {
-        return "0".into();
-    }
-    if rad.is_infinite() {
-        return "inf".into();
-    }
-    let f = rad.to_float_up(53);
-    if f.is_infinite() {
-        return "inf".into();
-    }
-    tidy_float_string(&f.to_string_radix_round(10, Some(3), Round::Up))
 }
 
 /// `log2(|mid| / rad)`: `+∞` for an exact non-zero ball or the exact zero, `−∞` for a ball

@@ -18,8 +18,8 @@
 //! assert_eq!(c.radius, "9.09091e-32");
 //! ```
 
-use super::number::{MEASURE_DIGITS, Rounding, magnitude_sci, rational_decimal};
-use crate::domain::Magnitude;
+use super::number::{MEASURE_DIGITS, Rounding, magnitude_sci, rational_decimal, roundtrip_digits};
+use crate::domain::{ConvertExact, Magnitude};
 use rug::{Integer, Rational};
 
 /// How many significant decimal digits a printed disc certifies for every point in it.
@@ -182,6 +182,31 @@ pub fn ball(mid: &Rational, radius: Magnitude, digits: usize) -> PrintedBall {
         mid: mid_s,
         radius: magnitude_sci(radius.add_up(moved), MEASURE_DIGITS, Rounding::Up),
     }
+}
+
+/// A real element of a numeric field printed as a ball: the exact midpoint
+/// ([`ConvertExact::to_rational_parts`]) with the digits that read its bits back
+/// ([`roundtrip_digits`] of the field's precision; 17 for f64), and the element's error radius
+/// ([`crate::domain::NumericRing::error_radius`]: a ball's radius, zero for a point value)
+/// widened by the decimal move of the midpoint.
+///
+/// ```
+/// use hensel_lab::domain::{BallMpfrField, NumericRing};
+/// use hensel_lab::encode::certified::element_ball;
+/// let f = BallMpfrField::new(20);
+/// let third = f.from_rational(&rug::Rational::from((1, 3)));
+/// let b = element_ball(&f, &third).unwrap();
+/// assert_eq!(b.mid, "3.3333349e-1"); // 8 digits read the 20-bit midpoint back
+/// // half an ulp, 2^-22 = 2.3841858e-7, plus the move |699051/2^21 − 0.33333349| = 2.279e-9
+/// assert_eq!(b.radius, "2.40698e-7");
+/// ```
+///
+/// # Errors
+/// [`crate::Error::NotRepresentable`] for a non-finite midpoint.
+pub fn element_ball<F: ConvertExact>(field: &F, a: &F::Element) -> crate::Result<PrintedBall> {
+    let (mid, _) = field.to_rational_parts(a)?;
+    let digits = roundtrip_digits(field.precision_bits().unwrap_or(53));
+    Ok(ball(&mid, field.error_radius(a), digits))
 }
 
 #[cfg(test)]

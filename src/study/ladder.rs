@@ -741,6 +741,17 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
     })
 }
 
+/// A certified bound as printed: rounded **up** to 6 digits (`encode::number::bound_up`), so
+/// the printed number is still a bound; empty when there is none.
+fn certified_bound_text(b: Option<f64>) -> String {
+    match b {
+        Some(b) if b.is_nan() => "nan".into(),
+        // an f64 is exactly a Magnitude: the only rounding is the upward decimal one
+        Some(b) => crate::encode::number::bound_up(crate::domain::Magnitude::from_f64(b)),
+        None => String::new(),
+    }
+}
+
 impl Ladder {
     /// The ladder as CSV: one row per (rung, coefficient), with a header.
     pub fn to_csv(&self) -> String {
@@ -763,7 +774,7 @@ impl Ladder {
                     opt(c.cancellation_digits),
                     opt(c.amplification_digits),
                     opt(c.error_estimate),
-                    opt(c.certified_bound),
+                    certified_bound_text(c.certified_bound),
                     c.bound_holds.map(|b| b.to_string()).unwrap_or_default()
                 );
             }
@@ -784,7 +795,7 @@ impl Ladder {
                 .iter()
                 .filter_map(|c| c.certified_bound)
                 .reduce(f64::max)
-                .map(|b| format!("{b:.2e}"))
+                .map(|b| certified_bound_text(Some(b)))
                 .unwrap_or_else(|| "—".into());
             let holds = {
                 let v: Vec<bool> = r

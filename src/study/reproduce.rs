@@ -148,7 +148,8 @@ fn section_4_1(items: &mut Vec<Item>) -> Result<()> {
                 format!("4.1/roots/{text}"),
                 text,
                 ours,
-                &format!("certified root disc, {digits:.0} correct digits"),
+                // a certified digit count is a floor, never rounded up
+                &format!("certified root disc, {} correct digits", digits.floor()),
             ));
         }
     }

@@ -538,7 +538,13 @@ pub fn render_markdown(s: &Studies) -> String {
             md += &format!("| {} |", p.rung);
             for (k, v) in p.max_digits_lost.iter().enumerate() {
                 match p.max_certified_bound.get(k).copied().flatten() {
-                    Some(b) => md += &format!(" {v:.1} (bound {b:.1e}) |"),
+                    // a certified bound is printed rounded up
+                    Some(b) => {
+                        md += &format!(
+                            " {v:.1} (bound {}) |",
+                            crate::encode::number::bound_up(crate::domain::Magnitude::from_f64(b))
+                        )
+                    }
                     None => md += &format!(" {v:.1} |"),
                 }
             }

@@ -69,7 +69,7 @@ fn by_float(a: &Float, b: &Float) -> Ordering {
 /// use hensel_lab::domain::RationalField;
 /// use hensel_lab::poly::DensePoly;
 /// // (x + 1)(x^2 − 2x + 5)(x − 3): roots −1, 3, 1 − 2i, 1 + 2i
-/// let p = DensePoly::new(RationalField, [15, -7, 1, -3, 1].iter().map(|&c| c.into()).collect());
+/// let p = DensePoly::new(RationalField, [-15, -4, 6, -4, 1].iter().map(|&c| c.into()).collect());
 /// let set = roots_exact(&p, 20).unwrap();
 /// let order: Vec<(f64, f64)> = set.roots.iter().map(|r| (r.re.to_f64(), r.im.to_f64())).collect();
 /// assert_eq!(order, vec![(-1.0, 0.0), (3.0, 0.0), (1.0, -2.0), (1.0, 2.0)]);

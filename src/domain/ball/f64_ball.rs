@@ -17,7 +17,7 @@
 //!
 //! An overflow gives an infinite midpoint, and with it an infinite radius.
 
-use super::{RadiusSum, accuracy_bits, interval, interval_contains, with_radius};
+use super::{RadiusSum, accuracy_bits, interval, interval_contains};
 use crate::domain::{ConvertExact, Field, Magnitude, MpfrBall, NumericRing, RealField, Ring};
 use crate::error::{Error, Result};
 use rug::float::Round;
@@ -37,7 +37,7 @@ const SAFE_TINY: f64 = f64::from_bits((1023 - 900) << 52); // 2^-900
 /// let b = F64Ball::new(0.5, Magnitude::from_f64(0.25));
 /// assert!(b.contains(&rug::Rational::from((3, 4))));
 /// assert!(!b.contains(&rug::Rational::from(1)));
-/// assert_eq!(b.to_string_with_radius(), "0.5 ± 2.5e-1");
+/// assert_eq!(b.to_string_with_radius(), "5e-1 ± 2.5e-1");
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct F64Ball {
@@ -100,10 +100,25 @@ impl F64Ball {
         accuracy_bits(Magnitude::from_f64(self.mid), self.rad)
     }
 
-    /// `mid ± rad`: the midpoint in Rust's shortest round-trip form, the radius rounded up to
-    /// 3 digits.
+    /// `mid ± rad` as a decimal statement that holds ([`crate::encode::certified::ball`]):
+    /// the midpoint with 17 digits (trailing zeros dropped), the radius widened by the decimal
+    /// move of the midpoint and rounded up (6 digits).
+    ///
+    /// ```
+    /// use hensel_lab::domain::{F64Ball, Magnitude};
+    /// // 0.1 in f64 is 0.1000000000000000055511151231257827...: 17 digits print
+    /// // 0.10000000000000001, which moves the midpoint by 4.4488848768742e-18, and the
+    /// // radius covers it
+    /// assert_eq!(
+    ///     F64Ball::exact(0.1).to_string_with_radius(),
+    ///     "1.0000000000000001e-1 ± 4.44889e-18"
+    /// );
+    /// ```
     pub fn to_string_with_radius(&self) -> String {
-        with_radius(&format!("{:?}", self.mid), self.rad)
+        match Rational::from_f64(self.mid) {
+            Some(m) => crate::encode::certified::ball(&m, self.rad, 17).to_string(),
+            None => format!("{} ± inf", self.mid),
+        }
     }
 }
 

@@ -1,6 +1,6 @@
 //! Balls with MPFR midpoints: [`BallMpfrField`] and its elements [`MpfrBall`].
 
-use super::{RadiusSum, accuracy_bits, interval, interval_contains, with_radius};
+use super::{RadiusSum, accuracy_bits, interval, interval_contains};
 use crate::domain::mpfr::{MAX_PREC, MIN_PREC};
 use crate::domain::{
     ConvertExact, F64Ball, Field, Magnitude, NumericRing, RealField, Ring, fmt_float,
@@ -85,23 +85,26 @@ impl MpfrBall {
         accuracy_bits(Magnitude::from_float(&self.mid), self.rad)
     }
 
-    /// `mid ± rad`, the midpoint as [`Ring::fmt_element`] prints it (reads back to the same
-    /// bits at its precision) and the radius upward-rounded to 3 digits.
+    /// `mid ± rad` as a decimal statement that holds ([`crate::encode::certified::ball`]):
+    /// the midpoint with the digits that read its bits back, the radius widened by the
+    /// decimal move of the midpoint and rounded up (6 digits).
     ///
     /// ```
     /// use hensel_lab::domain::{BallMpfrField, NumericRing, Ring};
     /// let f = BallMpfrField::new(20);
     /// let third = f.from_rational(&rug::Rational::from((1, 3)));
-    /// assert_eq!(third.to_string_with_radius(), "3.3333349e-1 ± 2.39e-7");
+    /// // the 20-bit midpoint 699051/2^21 = 0.333333492279..., printed with 8 digits; the
+    /// // radius: half an ulp 2^-22 = 2.3841858e-7 plus the move 2.2790527e-9, rounded up
+    /// assert_eq!(third.to_string_with_radius(), "3.3333349e-1 ± 2.40698e-7");
     /// ```
     pub fn to_string_with_radius(&self) -> String {
-        struct Mid<'a>(&'a Float);
-        impl fmt::Display for Mid<'_> {
-            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                fmt_float(self.0, f)
+        match self.mid.to_rational() {
+            Some(m) => {
+                let digits = crate::encode::number::roundtrip_digits(self.mid.prec());
+                crate::encode::certified::ball(&m, self.rad, digits).to_string()
             }
+            None => format!("{} ± inf", self.mid),
         }
-        with_radius(&Mid(&self.mid).to_string(), self.rad)
     }
 }
 
@@ -630,9 +633,15 @@ mod tests {
     #[test]
     fn radius_printing_rounds_up() {
         let b = MpfrBall::new(Float::with_val(10, 1), Magnitude::from_f64(1.2301));
-        assert_eq!(b.to_string_with_radius(), "1.0 ± 1.24");
+        // the f64 1.2301 is 1.2301 − 2.9e-17: six digits rounded up give 1.2301 again
+        assert_eq!(b.to_string_with_radius(), "1e0 ± 1.2301e0");
         let b = MpfrBall::new(Float::with_val(10, 1), Magnitude::ZERO);
-        assert_eq!(b.to_string_with_radius(), "1.0 ± 0");
+        assert_eq!(b.to_string_with_radius(), "1e0 ± 0");
+        // a midpoint that 5 digits do not spell exactly (10 bits: 341/1024 = 0.3330078125):
+        // the radius covers the move 0.33301 − 341/1024 = 2.1875e-6 (held as an upper-bound
+        // magnitude a little above it, so six digits rounded up give 2.18751e-6)
+        let b = MpfrBall::new(Float::with_val(10, 341) / 1024u32, Magnitude::ZERO);
+        assert_eq!(b.to_string_with_radius(), "3.3301e-1 ± 2.18751e-6");
         let p = pow2(-3);
         assert!(MpfrBall::exact(Float::with_val(10, 0.125)).contains(&p));
     }
