@@ -150,10 +150,13 @@ fn check_against_known(set: &RootSet, known: &[Known], check_digits: bool) {
             k.re, k.im
         );
     }
-    // the canonical order: the proved-real roots first, ascending
-    let reals = set.roots.iter().take_while(|r| r.is_real).count();
+    // the canonical order: the real roots first (proved real, or a disc that meets the real
+    // axis, |im| ≤ r), ascending
+    let on_axis =
+        |r: &Root| r.is_real || r.radius.cmp_abs_float(&r.im) != Some(std::cmp::Ordering::Less);
+    let reals = set.roots.iter().take_while(|r| on_axis(r)).count();
     assert!(
-        set.roots[reals..].iter().all(|r| !r.is_real),
+        set.roots[reals..].iter().all(|r| !on_axis(r)),
         "real roots first: {set:#?}"
     );
     for w in set.roots[..reals].windows(2) {
