@@ -150,8 +150,17 @@ fn check_against_known(set: &RootSet, known: &[Known], check_digits: bool) {
             k.re, k.im
         );
     }
-    for w in set.roots.windows(2) {
-        assert!(w[0].re <= w[1].re, "sorted by real part");
+    // the canonical order: the real roots first (proved real, or a disc that meets the real
+    // axis, |im| ≤ r), ascending
+    let on_axis =
+        |r: &Root| r.is_real || r.radius.cmp_abs_float(&r.im) != Some(std::cmp::Ordering::Less);
+    let reals = set.roots.iter().take_while(|r| on_axis(r)).count();
+    assert!(
+        set.roots[reals..].iter().all(|r| !on_axis(r)),
+        "real roots first: {set:#?}"
+    );
+    for w in set.roots[..reals].windows(2) {
+        assert!(w[0].re <= w[1].re, "real roots ascending");
     }
     for r in &set.roots {
         let inside: Vec<&Known> = known.iter().filter(|k| r.contains(&k.re, &k.im)).collect();

@@ -266,7 +266,7 @@ pub fn element_text(v: &Value) -> String {
             v["im"].as_str().unwrap_or("")
         ),
         (None, None, Some(mid)) => format!(
-            "{} +/- {}",
+            "{} ± {}",
             mid.as_str().unwrap_or(""),
             v["rad"].as_str().unwrap_or("")
         ),
