@@ -46,7 +46,8 @@ fn cancellation_on_a_user_polynomial_with_a_known_split() {
     for r in rungs {
         assert_eq!(r["status"], "ok", "{r}");
         // small integers and a short lift: nothing may be lost anywhere
-        assert!(r["max_digits_lost"].as_f64().unwrap() < 1.0, "{r}");
+        let lost: f64 = r["max_digits_lost"].as_str().unwrap().parse().unwrap();
+        assert!(lost < 1.0, "{r}");
     }
     let ball = rungs.iter().find(|r| r["rung"] == "ball:64").unwrap();
     for c in ball["coefficients"].as_array().unwrap() {

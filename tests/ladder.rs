@@ -142,11 +142,11 @@ fn ladder_on_an_integer_matrix_is_exact_everywhere() {
     for r in &l.rungs {
         assert_eq!(r.status, "ok", "{}", r.rung);
         assert!(r.missing.is_empty() && r.extra.is_empty(), "{}", r.rung);
-        assert_eq!(r.normwise_error, 0.0, "{}", r.rung);
+        assert!(r.normwise_error.is_zero(), "{}", r.rung);
         for c in &r.coefficients {
             assert_eq!(c.digits_lost, 0.0);
             if let Some(b) = c.certified_bound {
-                assert_eq!(b, 0.0, "{} {}", r.rung, c.label);
+                assert!(b.is_zero(), "{} {}", r.rung, c.label);
             }
         }
     }
@@ -222,11 +222,12 @@ fn ladder_detects_cancellation_that_is_really_there() {
     assert!(f64_run.max_cancellation_digits.unwrap() > 3.0);
     // the running error estimate (relative to the computed value) covers the actual error
     for c in &f64_run.coefficients {
-        let v: f64 = c.value.parse().unwrap();
-        let r: f64 = c.reference.parse().unwrap();
-        let est = c.error_estimate.unwrap() * v.abs();
+        let v = common::exact_of(&c.value);
+        let r = common::exact_of(&c.reference);
+        let est = c.error_estimate.unwrap() * Magnitude::from_rational(&v);
+        let err = Magnitude::from_rational(&Rational::from(&v - &r));
         assert!(
-            (v - r).abs() <= est.max(1e-300),
+            err <= est.max(Magnitude::from_f64(1e-300)),
             "{}: |{v} − {r}| > {est}",
             c.label
         );
@@ -435,4 +436,156 @@ proptest! {
             }
         }
     }
+}
+
+fn paper_stage(name: &str) -> Stage {
+    hensel_lab::study::cancellation::paper_stages(2)
+        .unwrap()
+        .into_iter()
+        .find(|(s, _)| s.name() == name)
+        .unwrap()
+        .0
+}
+
+#[test]
+fn losses_agree_from_113_to_8192_bits() {
+    // the paper's square-free decompositions cancel about 7 digits (the measured
+    // cancellation); the digits an algorithm loses do not depend on the precision once it
+    // suffices, so every rung must report about the same loss — before the measures were
+    // kept in an extended range, 2048 and 4096 bits reported 0 (the errors, below 1e-600,
+    // underflowed f64). Tolerance: 2.5 digits, the spread of the largest loss over
+    // precisions that comes from where each rounding falls in [0, u] (1024 bits happens to
+    // round the sensitive input luckily: 3.1 digits against 4.2–5.5 at 1020–1030 bits).
+    let rungs = [
+        Rung::Mpfr(113),
+        Rung::Mpfr(256),
+        Rung::Mpfr(1024),
+        Rung::Mpfr(2048),
+        Rung::Mpfr(4096),
+        Rung::Mpfr(8192),
+        Rung::Exact,
+    ];
+    let l = run_ladder(&paper_stage("sqf"), "sqf", &rungs).unwrap();
+    assert_eq!(l.reference, "q");
+    let lost: Vec<f64> = l.rungs[..6].iter().map(|r| r.max_digits_lost).collect();
+    for (r, &d) in l.rungs.iter().zip(&lost) {
+        assert_eq!(r.status, "ok", "{}", r.rung);
+        assert!((2.5..=7.5).contains(&d), "{}: {d} digits lost", r.rung);
+        // the error itself is in the extended range: about u·10^d
+        let u = Magnitude::pow2(-(r.bits_used as i64));
+        assert!(r.unit_roundoff == u, "{}", r.rung);
+        assert!(!r.normwise_error.is_zero(), "{}", r.rung);
+        assert!(
+            r.normwise_error < u * Magnitude::from_f64(1e8),
+            "{}",
+            r.rung
+        );
+    }
+    let (lo, hi) = lost
+        .iter()
+        .fold((f64::INFINITY, 0f64), |(a, b), &d| (a.min(d), b.max(d)));
+    assert!(hi - lo <= 2.5, "losses {lost:?}");
+    let low = (lost[0] + lost[1]) / 2.0;
+    for (r, d) in l.rungs[2..6].iter().zip(&lost[2..]) {
+        assert!((d - low).abs() <= 2.5, "{}: {d} against {low}", r.rung);
+    }
+}
+
+#[test]
+fn the_reference_is_above_the_highest_rung_when_q_is_not_asked() {
+    // √(1 + u/3), the root of 3X² − 3 − u through 1: without q the reference is an extra
+    // 2048-bit run, so the 1024-bit rung is measured too (not against itself); its error,
+    // ~1e-308, is compared with the exact coefficients binom(1/2, k)/3^k
+    let f = parse_exact("3*X^2 - 3 - u").unwrap();
+    let stage = Stage::SeriesRoot {
+        f,
+        x: "X".into(),
+        params: vec!["u".into()],
+        point: vec![Rational::new()],
+        root: Rational::from(1),
+        order: 6,
+    };
+    let l = run_ladder(&stage, "sqrt(1+u)", &[Rung::Mpfr(113), Rung::Mpfr(1024)]).unwrap();
+    assert_eq!(l.reference, "mpfr:2048");
+    assert_eq!(l.reference_bits, 2048);
+    assert!(!l.reference_on_ladder);
+    let top = &l.rungs[1];
+    assert_eq!(top.rung, "mpfr:1024");
+    let mut binom = Rational::from(1);
+    let mut nonzero = 0;
+    for k in 0..=6u32 {
+        let label = match k {
+            0 => String::new(),
+            1 => "u".to_string(),
+            _ => format!("u^{k}"),
+        };
+        let c = top.coefficients.iter().find(|c| c.label == label).unwrap();
+        // the printed decimal read back to its 1024 bits is the computed value
+        let v = rug::Float::with_val(1024, rug::Float::parse(&c.value).unwrap())
+            .to_rational()
+            .unwrap();
+        let want = &binom / Rational::from(3u32.pow(k));
+        let exact_rel = Magnitude::from_rational(&(Rational::from(&v - &want) / &want));
+        // the reported error is the true one to within the reference's own error (2^-2040)
+        // and the 53-bit rounding of the measures (1e-9 relative is far above it)
+        let slack = Magnitude::pow2(-2040);
+        let wide = Magnitude::from_f64(1.0 + 1e-9);
+        assert!(
+            c.rel_error <= exact_rel * wide + slack && exact_rel <= c.rel_error * wide + slack,
+            "u^{k}: reported {} exact {}",
+            c.rel_error,
+            exact_rel
+        );
+        if !c.rel_error.is_zero() {
+            nonzero += 1;
+            assert!(c.rel_error < Magnitude::pow2(-1000), "u^{k}");
+        }
+        binom = binom * (Rational::from((1, 2)) - Rational::from(k)) / Rational::from(k + 1);
+    }
+    assert!(
+        nonzero > 0,
+        "some coefficient of √(1+u) is not a 1024-bit float"
+    );
+    assert!(top.max_digits_lost < 1.3, "{}", top.max_digits_lost);
+}
+
+#[test]
+fn ladder_values_read_back_to_the_same_bits_and_exactly() {
+    let stage = paper_stage("sqf");
+    let l = run_ladder(&stage, "sqf", &[Rung::Mpfr(1024), Rung::Exact]).unwrap();
+    let f = MpfrField::new(1024);
+    let mpfr = stage_outputs(&stage, &f).unwrap();
+    let exact = stage_outputs(&stage, &RationalField).unwrap();
+    for (run, n) in [(&l.rungs[0], mpfr.len()), (&l.rungs[1], exact.len())] {
+        assert_eq!(run.coefficients.len(), n, "{}", run.rung);
+    }
+    let mut long = 0;
+    for (c, (label, x)) in l.rungs[0].coefficients.iter().zip(&mpfr) {
+        assert_eq!(&c.label, label);
+        let back = rug::Float::with_val(1024, rug::Float::parse(&c.value).unwrap());
+        assert_eq!(&back, x, "{label}: {} does not read back", c.value);
+        // far more digits than f64's 17 (1 + ⌈1024·log10 2⌉ = 310, fewer for short values)
+        if c.value.len() > 300 {
+            long += 1;
+        }
+    }
+    assert!(long > 20, "only {long} values carry 1024 bits");
+    for (c, (label, q)) in l.rungs[1].coefficients.iter().zip(&exact) {
+        assert_eq!(&common::exact_of(&c.value), q, "{label}");
+        assert_eq!(&common::exact_of(&c.reference), q, "{label}");
+    }
+    // the CSV carries the same full values
+    let csv = l.to_csv();
+    for c in &l.rungs[0].coefficients {
+        assert!(csv.contains(&c.value), "{}", c.label);
+    }
+}
+
+#[test]
+fn a_relative_error_of_two_to_the_minus_5000_is_kept_and_printed() {
+    // 2^-5000 = 7.0798112...e-1506 (Python: Decimal(2)**-5000)
+    let m = Magnitude::pow2(-5000);
+    assert!(!m.is_zero());
+    assert_eq!(hensel_lab::encode::number::measure(m), "7.07981e-1506");
+    assert!((m.log10() + 5000.0 * std::f64::consts::LOG10_2).abs() < 1e-9);
 }

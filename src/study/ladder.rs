@@ -36,10 +36,12 @@ use crate::domain::SquareRoots;
 use crate::domain::{
     F64Field, Magnitude, MpfrField, NumericRing, RationalField, RealField, TrackedField, ZeroTest,
 };
+use crate::encode::number::{bound_up, f64_full, float_full, measure, rational_exact};
 use crate::error::{Error, Result};
 use crate::matrix::Matrix;
 use crate::matrix::charpoly::charpoly_berkowitz;
 use crate::poly::{DensePoly, MultiPoly, MultiPolyRing, display_monomial};
+use crate::study::json_numbers;
 use crate::study::paper::paper_decompositions;
 use rug::Rational;
 use serde::Serialize;
@@ -150,16 +152,6 @@ impl Rung {
             Rung::F64 | Rung::BallF64 => 53,
             Rung::Mpfr(b) | Rung::Ball(b) => *b,
             Rung::Exact => 0,
-        }
-    }
-
-    fn rank(&self) -> (u32, u32) {
-        match self {
-            Rung::Exact => (2, 0),
-            Rung::Mpfr(b) => (1, *b),
-            Rung::F64 => (1, 53),
-            Rung::Ball(b) => (0, *b),
-            Rung::BallF64 => (0, 53),
         }
     }
 }
@@ -373,28 +365,37 @@ pub fn stage_outputs<F: LadderField>(
     Ok(out)
 }
 
-/// One output coefficient of one rung, measured.
+/// One output coefficient of one rung, measured. In JSON every number is a decimal string
+/// ([`crate::study::json_numbers`]): values at their field's full precision, measures with six
+/// significant digits and an unbounded exponent.
 #[derive(Clone, Debug, Serialize)]
 pub struct CoefficientError {
     /// What the coefficient is (e.g. `G1/X^2*alpha_m0`).
     pub label: String,
-    /// The computed value (17 significant digits; the ball midpoint for balls).
+    /// The computed value at the rung's full precision (the ball midpoint for balls): enough
+    /// digits to read back the same bits (MPFR, f64), or exactly `p/q` (Q).
     pub value: String,
-    /// The reference value (17 significant digits).
+    /// The reference value at the reference's full precision.
     pub reference: String,
     /// Relative error against the reference (see the module docs).
-    pub rel_error: f64,
+    #[serde(serialize_with = "json_numbers::measure_str")]
+    pub rel_error: Magnitude,
     /// `log10(rel_error / u)`, at least 0 (0 for exact rungs).
+    #[serde(serialize_with = "json_numbers::f64_str")]
     pub digits_lost: f64,
     /// Cancellation measured during the computation: the largest
     /// `log10(max |summand| / |sum|)` over the sums the value depends on (plain float rungs).
+    #[serde(serialize_with = "json_numbers::f64_opt")]
     pub cancellation_digits: Option<f64>,
     /// Amplification `log10(a/|v|)` of the absolute-value computation (plain float rungs).
+    #[serde(serialize_with = "json_numbers::f64_opt")]
     pub amplification_digits: Option<f64>,
     /// The running error estimate `u·s / |v|` (plain float rungs).
-    pub error_estimate: Option<f64>,
-    /// The certified bound: ball radius / |midpoint| (ball rungs).
-    pub certified_bound: Option<f64>,
+    #[serde(serialize_with = "json_numbers::measure_opt")]
+    pub error_estimate: Option<Magnitude>,
+    /// The certified bound: ball radius / |midpoint| (ball rungs), rounded up.
+    #[serde(serialize_with = "json_numbers::bound_opt")]
+    pub certified_bound: Option<Magnitude>,
     /// Whether the reference value lies in the ball (ball rungs, when the reference is exact
     /// or has at least four times the ball's precision).
     pub bound_holds: Option<bool>,
@@ -409,9 +410,11 @@ pub struct RungResult {
     pub bits: u32,
     /// The precision that succeeded (ball rungs may have doubled it).
     pub bits_used: u32,
-    /// The unit roundoff at `bits_used`.
-    pub unit_roundoff: f64,
+    /// The unit roundoff `2^-bits_used` (0 for exact).
+    #[serde(serialize_with = "json_numbers::measure_str")]
+    pub unit_roundoff: Magnitude,
     /// Wall time of the stage over this rung, in seconds.
+    #[serde(serialize_with = "json_numbers::f64_str")]
     pub seconds: f64,
     /// `ok`, or why the rung failed.
     pub status: String,
@@ -423,13 +426,17 @@ pub struct RungResult {
     /// Labels this rung produced that the reference does not have.
     pub extra: Vec<String>,
     /// Largest digits lost over the coefficients.
+    #[serde(serialize_with = "json_numbers::f64_str")]
     pub max_digits_lost: f64,
     /// Median digits lost.
+    #[serde(serialize_with = "json_numbers::f64_str")]
     pub median_digits_lost: f64,
     /// Largest cancellation measured (plain float rungs).
+    #[serde(serialize_with = "json_numbers::f64_opt")]
     pub max_cancellation_digits: Option<f64>,
     /// Normwise relative error `max |v − v_ref| / max |v_ref|`.
-    pub normwise_error: f64,
+    #[serde(serialize_with = "json_numbers::measure_str")]
+    pub normwise_error: Magnitude,
 }
 
 /// A whole ladder for one stage.
@@ -439,8 +446,15 @@ pub struct Ladder {
     pub stage: String,
     /// What was computed, in words.
     pub description: String,
-    /// The reference rung.
+    /// The reference rung (see [`run_ladder`]): `q`, or `mpfr:BITS` above every rung asked.
     pub reference: String,
+    /// The reference's precision in bits (0 for exact).
+    pub reference_bits: u32,
+    /// Whether the reference is one of the rungs asked (`q`) or an extra run above them.
+    pub reference_on_ladder: bool,
+    /// Wall time of the reference run (0 when it is a rung of the ladder), in seconds.
+    #[serde(serialize_with = "json_numbers::f64_str")]
+    pub reference_seconds: f64,
     /// The number of reference outputs.
     pub outputs: usize,
     /// One result per rung, in the order asked.
@@ -528,44 +542,92 @@ fn group_of(label: &str) -> &str {
     label.rsplit_once('/').map_or("", |(g, _)| g)
 }
 
-fn sig(q: &Rational) -> String {
-    if *q.numer() == 0 {
-        return "0".into();
+/// The precision of the automatic reference: twice the highest precision on the ladder (at
+/// least 64 bits more), so that the reference's own error — a few digits lost at `2p` bits —
+/// is far below the error of every rung it measures.
+///
+/// ```
+/// use hensel_lab::study::ladder::reference_bits_above;
+/// assert_eq!(reference_bits_above(1024), 2048);
+/// assert_eq!(reference_bits_above(53), 117);
+/// ```
+pub fn reference_bits_above(highest: u32) -> u32 {
+    highest.saturating_mul(2).max(highest.saturating_add(64))
+}
+
+impl Rung {
+    /// A value computed on this rung (`bits_used` bits), at the rung's full precision: exact
+    /// `p/q` over Q, the shortest round-trip decimal of an f64, and for MPFR (and ball
+    /// midpoints) enough digits to read back the same `bits_used`-bit float.
+    ///
+    /// ```
+    /// use hensel_lab::study::ladder::Rung;
+    /// use rug::Rational;
+    /// let third = Rational::from((1, 3));
+    /// assert_eq!(Rung::Exact.format_value(0, &third), "1/3");
+    /// let tenth = Rational::from_f64(0.1).unwrap();
+    /// assert_eq!(Rung::F64.format_value(53, &tenth), "1e-1");
+    /// ```
+    pub fn format_value(&self, bits_used: u32, q: &Rational) -> String {
+        match self {
+            Rung::Exact => rational_exact(q),
+            Rung::F64 | Rung::BallF64 => f64_full(q.to_f64()),
+            Rung::Mpfr(_) | Rung::Ball(_) => float_full(&rug::Float::with_val(bits_used.max(2), q)),
+        }
     }
-    rug::Float::with_val(80, q).to_string_radix(10, Some(17))
+}
+
+fn no_reference_error(runs: &[&RawRun]) -> Error {
+    let why: Vec<String> = runs
+        .iter()
+        .filter_map(|r| {
+            r.outcome
+                .as_ref()
+                .err()
+                .map(|e| format!("{}: {e}", r.rung.name()))
+        })
+        .collect();
+    Error::invalid(format!(
+        "no reference could be computed (exact Q or MPFR above the highest rung): {}",
+        why.join("; ")
+    ))
 }
 
 /// Runs `stage` on every rung of `rungs` (independent runs, in parallel with rayon) and
 /// measures every output against the reference.
 ///
+/// # The reference
+/// Exact Q when `q` is on the ladder and the stage runs over Q; otherwise (no `q` asked, or
+/// a stage that needs irrational numbers: the Hensel series, a Taylor root) an extra run in
+/// MPFR at [`reference_bits_above`] the highest precision on the ladder — never one of the
+/// rungs it measures, so the highest rung's own error is measured too.
+///
 /// # Errors
-/// When no rung can serve as reference (every exact and MPFR rung failed or none was asked).
+/// When no reference can be computed (the exact and the extra MPFR run both fail).
 pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<Ladder> {
     use rayon::prelude::*;
     let runs: Vec<RawRun> = rungs.par_iter().map(|&r| run_rung(stage, r)).collect();
-    let reference = runs
+    let exact = runs
         .iter()
-        .filter(|r| r.outcome.is_ok() && r.rung.rank().0 >= 1)
-        .max_by_key(|r| r.rung.rank())
-        .ok_or_else(|| {
-            let why: Vec<String> = runs
+        .find(|r| r.rung == Rung::Exact && r.outcome.is_ok());
+    let extra;
+    let (reference, reference_on_ladder) = match exact {
+        Some(r) => (r, true),
+        None => {
+            let highest = runs
                 .iter()
-                .filter_map(|r| {
-                    r.outcome
-                        .as_ref()
-                        .err()
-                        .map(|e| format!("{}: {e}", r.rung.name()))
-                })
-                .collect();
-            Error::invalid(format!(
-                "no exact or MPFR rung succeeded to serve as the reference ({})",
-                if why.is_empty() {
-                    "none was asked for".to_string()
-                } else {
-                    why.join("; ")
-                }
-            ))
-        })?;
+                .map(|r| r.bits_used.max(r.rung.bits()))
+                .max()
+                .unwrap_or(53);
+            extra = run_rung(stage, Rung::Mpfr(reference_bits_above(highest)));
+            if extra.outcome.is_err() {
+                let mut all: Vec<&RawRun> = runs.iter().collect();
+                all.push(&extra);
+                return Err(no_reference_error(&all));
+            }
+            (&extra, false)
+        }
+    };
     let ref_rung = reference.rung;
     let ref_exact = ref_rung == Rung::Exact;
     let ref_vals: Vec<&Raw> = reference
@@ -599,12 +661,22 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
     }
     let by_label: std::collections::HashMap<&str, &Raw> =
         ref_vals.iter().map(|r| (r.label.as_str(), *r)).collect();
+    // log10 of a ratio of magnitudes: no f64 underflow, whatever the exponents
+    let log10_ratio = |x: Magnitude, y: Magnitude| -> f64 {
+        if x.is_zero() {
+            f64::NEG_INFINITY
+        } else if y.is_zero() || x.is_infinite() {
+            f64::INFINITY
+        } else {
+            x.log10() - y.log10()
+        }
+    };
     let mut results = Vec::with_capacity(runs.len());
     for run in &runs {
         let u = if run.rung == Rung::Exact {
-            0.0
+            Magnitude::ZERO
         } else {
-            Magnitude::pow2(-(run.bits_used as i64)).to_f64()
+            Magnitude::pow2(-(run.bits_used as i64))
         };
         let mut res = RungResult {
             rung: run.rung.name(),
@@ -619,7 +691,7 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
             max_digits_lost: 0.0,
             median_digits_lost: 0.0,
             max_cancellation_digits: None,
-            normwise_error: 0.0,
+            normwise_error: Magnitude::ZERO,
         };
         let raws = match &run.outcome {
             Ok(v) => v,
@@ -650,46 +722,50 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
                     .copied()
                     .unwrap_or(ref_norm);
                 if norm.is_zero() {
-                    if err.is_zero() { 0.0 } else { f64::INFINITY }
+                    if err.is_zero() {
+                        Magnitude::ZERO
+                    } else {
+                        Magnitude::INFINITY
+                    }
                 } else {
-                    err.div(norm).to_f64()
+                    err.div(norm)
                 }
             } else {
-                err.div(ref_mag).to_f64()
+                err.div(ref_mag)
             };
-            let digits_lost = if u == 0.0 || rel == 0.0 {
+            let digits_lost = if u.is_zero() || rel.is_zero() {
                 0.0
             } else {
-                (rel / u).log10().max(0.0)
+                log10_ratio(rel, u).max(0.0)
             };
             let vmag = Magnitude::from_rational(&raw.value);
             let (cancel, amplification, estimate) = match raw.scale {
                 Some((s, a, c)) => {
                     let ratio = |x: Magnitude| {
                         if x.is_zero() {
-                            0.0
-                        } else if vmag.is_zero() {
-                            f64::INFINITY
+                            Magnitude::ZERO
                         } else {
-                            x.div(vmag).to_f64()
+                            x.div(vmag)
                         }
                     };
                     let amp = ratio(a);
-                    let amp = if amp > 0.0 { amp.log10().max(0.0) } else { 0.0 };
-                    (Some(c), Some(amp), Some(ratio(Magnitude::from_f64(u) * s)))
+                    let amp = if amp.is_zero() {
+                        0.0
+                    } else {
+                        log10_ratio(amp, Magnitude::ONE).max(0.0)
+                    };
+                    (Some(c), Some(amp), Some(ratio(u * s)))
                 }
                 None => (None, None, None),
             };
             let is_ball = matches!(run.rung, Rung::Ball(_) | Rung::BallF64);
             let (bound, holds) = if is_ball {
-                let b = if vmag.is_zero() {
-                    if raw.radius.is_zero() {
-                        0.0
-                    } else {
-                        f64::INFINITY
-                    }
+                let b = if raw.radius.is_zero() {
+                    Magnitude::ZERO
+                } else if vmag.is_zero() {
+                    Magnitude::INFINITY
                 } else {
-                    raw.radius.div(vmag).to_f64()
+                    raw.radius.div_up(Magnitude::from_rational_down(&raw.value))
                 };
                 // checked against an exact reference, or one with at least 4× the bits
                 // (whose own error is then far below the ball's radius)
@@ -704,8 +780,8 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
             };
             res.coefficients.push(CoefficientError {
                 label: raw.label.clone(),
-                value: sig(&raw.value),
-                reference: sig(&reference.value),
+                value: run.rung.format_value(run.bits_used, &raw.value),
+                reference: ref_rung.format_value(reference_bits, &reference.value),
                 rel_error: rel,
                 digits_lost,
                 cancellation_digits: cancel,
@@ -726,9 +802,9 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
             .filter(|c| c.is_finite())
             .reduce(f64::max);
         res.normwise_error = if ref_norm.is_zero() {
-            0.0
+            Magnitude::ZERO
         } else {
-            worst_abs.div(ref_norm).to_f64()
+            worst_abs.div(ref_norm)
         };
         results.push(res);
     }
@@ -736,34 +812,43 @@ pub fn run_ladder(stage: &Stage, description: &str, rungs: &[Rung]) -> Result<La
         stage: stage.name().into(),
         description: description.into(),
         reference: ref_rung.name(),
+        reference_bits: if ref_exact { 0 } else { reference_bits },
+        reference_on_ladder,
+        reference_seconds: if reference_on_ladder {
+            0.0
+        } else {
+            reference.seconds
+        },
         outputs: ref_vals.len(),
         rungs: results,
     })
 }
 
 impl Ladder {
-    /// The ladder as CSV: one row per (rung, coefficient), with a header.
+    /// The ladder as CSV: one row per (rung, coefficient), with a header. Values are at their
+    /// rung's full precision ([`Rung::format_value`]), measures with six significant digits
+    /// and an unbounded exponent, certified bounds rounded up, digits as round-trip f64.
     pub fn to_csv(&self) -> String {
-        let opt = |x: Option<f64>| x.map(|v| format!("{v:.6e}")).unwrap_or_default();
+        let opt = |x: Option<f64>| x.map(f64_full).unwrap_or_default();
         let mut s = String::from(
             "stage,rung,bits_used,label,value,reference,rel_error,digits_lost,cancellation_digits,amplification_digits,error_estimate,certified_bound,bound_holds\n",
         );
         for r in &self.rungs {
             for c in &r.coefficients {
                 s += &format!(
-                    "{},{},{},\"{}\",{},{},{:.6e},{:.3},{},{},{},{},{}\n",
+                    "{},{},{},\"{}\",{},{},{},{},{},{},{},{},{}\n",
                     self.stage,
                     r.rung,
                     r.bits_used,
                     c.label.replace('"', "'"),
                     c.value,
                     c.reference,
-                    c.rel_error,
-                    c.digits_lost,
+                    measure(c.rel_error),
+                    f64_full(c.digits_lost),
                     opt(c.cancellation_digits),
                     opt(c.amplification_digits),
-                    opt(c.error_estimate),
-                    opt(c.certified_bound),
+                    c.error_estimate.map(measure).unwrap_or_default(),
+                    c.certified_bound.map(bound_up).unwrap_or_default(),
                     c.bound_holds.map(|b| b.to_string()).unwrap_or_default()
                 );
             }
@@ -774,8 +859,16 @@ impl Ladder {
     /// The per-rung summary as a Markdown table.
     pub fn to_markdown(&self) -> String {
         let mut s = format!(
-            "**{}** — {} ({} outputs; reference: {})\n\n",
-            self.stage, self.description, self.outputs, self.reference
+            "**{}** — {} ({} outputs; reference: {}{})\n\n",
+            self.stage,
+            self.description,
+            self.outputs,
+            self.reference,
+            if self.reference_on_ladder {
+                ""
+            } else {
+                ", above every rung"
+            }
         );
         s += "| rung | bits used | time | normwise rel. error | max digits lost | median digits lost | max cancellation (digits) | max certified bound | bound holds | status |\n|---|---|---|---|---|---|---|---|---|---|\n";
         for r in &self.rungs {
@@ -783,8 +876,8 @@ impl Ladder {
                 .coefficients
                 .iter()
                 .filter_map(|c| c.certified_bound)
-                .reduce(f64::max)
-                .map(|b| format!("{b:.2e}"))
+                .reduce(Magnitude::max)
+                .map(|b| format!("{b:.3}"))
                 .unwrap_or_else(|| "—".into());
             let holds = {
                 let v: Vec<bool> = r
@@ -810,7 +903,7 @@ impl Ladder {
                 r.status.replace('|', "/")
             };
             s += &format!(
-                "| {} | {} | {:.3} s | {:.2e} | {:.1} | {:.1} | {} | {} | {} | {} |\n",
+                "| {} | {} | {:.3} s | {:.3} | {:.1} | {:.1} | {} | {} | {} | {} |\n",
                 r.rung,
                 if r.bits_used == 0 {
                     "exact".to_string()

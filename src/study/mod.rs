@@ -6,6 +6,7 @@
 
 pub mod cancellation;
 pub mod example1;
+pub mod json_numbers;
 pub mod ladder;
 pub mod paper;
 #[cfg(feature = "plots")]

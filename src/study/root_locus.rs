@@ -2,6 +2,7 @@
 //! parameter moves along a grid and the others stay fixed.
 
 use crate::algorithms::roots::roots_exact;
+use crate::encode::number::rational_exact;
 use crate::error::{Error, Result};
 use crate::model::{Aircraft, ConstantSet, build_model, model_charpoly};
 use crate::poly::substitute_values;
@@ -11,8 +12,8 @@ use serde::Serialize;
 /// The eigenvalues at one parameter value.
 #[derive(Clone, Debug, Serialize)]
 pub struct LocusPoint {
-    /// The moving parameter's value.
-    pub value: f64,
+    /// The moving parameter's value, exactly (`p/q`).
+    pub value: String,
     /// The roots of C (real, imaginary parts), certified to `digits` digits.
     pub roots: Vec<(f64, f64)>,
 }
@@ -22,8 +23,8 @@ pub struct LocusPoint {
 pub struct RootLocus {
     /// The moving parameter.
     pub param: String,
-    /// The fixed parameters and their values.
-    pub fixed: Vec<(String, f64)>,
+    /// The fixed parameters and their values, exactly as given (`p/q`, e.g. `1/1000`).
+    pub fixed: Vec<(String, String)>,
     /// The points, in grid order.
     pub points: Vec<LocusPoint>,
 }
@@ -56,7 +57,7 @@ pub fn root_locus(
         let dense = u.univariate_at_zero(0);
         let roots = roots_exact(&dense, 10)?;
         points.push(LocusPoint {
-            value: v.to_f64(),
+            value: rational_exact(v),
             roots: roots
                 .roots
                 .iter()
@@ -68,7 +69,7 @@ pub fn root_locus(
         param: param.into(),
         fixed: fixed
             .iter()
-            .map(|(n, v)| (n.to_string(), v.to_f64()))
+            .map(|(n, v)| (n.to_string(), rational_exact(v)))
             .collect(),
         points,
     })

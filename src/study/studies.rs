@@ -2,12 +2,14 @@
 //! ladder of every pipeline stage, problem A, problem B, the root locus, and their plots.
 
 use super::cancellation::paper_stages;
+use super::json_numbers;
 use super::ladder::{Ladder, Rung, run_ladder};
 #[cfg(feature = "plots")]
-use super::plots::{Series, line_chart, scatter_chart};
+use super::plots::{Axis, Scale, Series, line_chart, scatter_chart};
 use super::problem_a::{ProblemA, Structure, problem_a};
 use super::problem_b::{ProblemB, ProblemBOptions, problem_b, sqrt_branch_correction};
 use super::root_locus::{RootLocus, grid, root_locus};
+use crate::domain::Magnitude;
 use crate::error::{Error, Result};
 use rug::Rational;
 use serde::Serialize;
@@ -60,11 +62,14 @@ pub struct OrderProfile {
     /// The rung.
     pub rung: String,
     /// Per order k = 0..K: the largest digits lost over the coefficients of u-degree k.
+    #[serde(serialize_with = "json_numbers::f64_vec")]
     pub max_digits_lost: Vec<f64>,
     /// Per order k: the largest cancellation (plain float rungs).
+    #[serde(serialize_with = "json_numbers::f64_opt_vec")]
     pub max_cancellation: Vec<Option<f64>>,
-    /// Per order k: the largest certified relative bound (ball rungs).
-    pub max_certified_bound: Vec<Option<f64>>,
+    /// Per order k: the largest certified relative bound (ball rungs), rounded up.
+    #[serde(serialize_with = "json_numbers::bound_opt_vec")]
+    pub max_certified_bound: Vec<Option<Magnitude>>,
 }
 
 /// Everything the report shows beyond the printed numbers.
@@ -105,15 +110,15 @@ fn order_profiles(ladder: &Ladder, order: u32) -> Vec<OrderProfile> {
         .map(|r| {
             let mut lost = vec![0.0f64; k];
             let mut canc: Vec<Option<f64>> = vec![None; k];
-            let mut cert: Vec<Option<f64>> = vec![None; k];
+            let mut cert: Vec<Option<Magnitude>> = vec![None; k];
             for c in &r.coefficients {
                 let d = (label_u_degree(&c.label) as usize).min(k - 1);
                 lost[d] = lost[d].max(c.digits_lost);
                 if let Some(x) = c.cancellation_digits.filter(|x| x.is_finite()) {
                     canc[d] = Some(canc[d].map_or(x, |y: f64| y.max(x)));
                 }
-                if let Some(x) = c.certified_bound.filter(|x| x.is_finite()) {
-                    cert[d] = Some(cert[d].map_or(x, |y: f64| y.max(x)));
+                if let Some(x) = c.certified_bound.filter(|x| !x.is_infinite()) {
+                    cert[d] = Some(cert[d].map_or(x, |y| y.max(x)));
                 }
             }
             OrderProfile {
@@ -239,19 +244,26 @@ pub fn write_plots(dir: &Path, s: &Studies) -> Result<()> {
     line_chart(
         &dir.join(PLOTS[0]),
         "Cluster factor (4.16): digits lost against the order k, per precision",
-        "order k (total degree in alpha_m0, e_plus, f_plus)",
-        "max digits lost log10(rel. error / u)",
+        linear("order k (total degree in alpha_m0, e_plus, f_plus)"),
+        linear("max digits lost log10(rel. error / u)"),
         &lost,
-        false,
     )?;
-    let cert = per_order(&|p| p.max_certified_bound.clone());
+    // log10 of the bounds: a bound below the f64 range is plotted, not dropped
+    let cert = per_order(&|p| {
+        p.max_certified_bound
+            .iter()
+            .map(|b| b.filter(|b| !b.is_zero()).map(|b| b.log10()))
+            .collect()
+    });
     line_chart(
         &dir.join(PLOTS[1]),
         "Cluster factor (4.16): certified relative bound (ball radius / |mid|) against k",
-        "order k",
-        "max relative radius",
+        linear("order k"),
+        Axis {
+            label: "max relative radius",
+            scale: Scale::Log10,
+        },
         &cert,
-        true,
     )?;
     let locus_series = |zoom: Option<f64>| -> Vec<Series> {
         s.root_locus
@@ -290,6 +302,14 @@ pub fn write_plots(dir: &Path, s: &Studies) -> Result<()> {
 }
 
 #[cfg(feature = "plots")]
+fn linear(label: &str) -> Axis<'_> {
+    Axis {
+        label,
+        scale: Scale::Linear,
+    }
+}
+
+#[cfg(feature = "plots")]
 fn order_series(name: String, orders: &[u32], values: &[Option<f64>]) -> Series {
     Series {
         name,
@@ -316,10 +336,9 @@ fn write_problem_b_plots(dir: &Path, b: &ProblemB) -> Result<()> {
     line_chart(
         &dir.join(PLOTS[2]),
         "Problem B: digits lost by the cluster factor against the order k, per precision",
-        "order k",
-        "digits lost (normwise, degree-k part)",
+        linear("order k"),
+        linear("digits lost (normwise, degree-k part)"),
         &lost,
-        false,
     )?;
     let growth: Vec<Series> = b
         .aircraft
@@ -342,10 +361,12 @@ fn write_problem_b_plots(dir: &Path, b: &ProblemB) -> Result<()> {
     line_chart(
         &dir.join(PLOTS[3]),
         "Problem B: coefficient growth of the lifted factors against k",
-        "order k",
-        "log10 max |coefficient of degree k|",
+        linear("order k"),
+        Axis {
+            label: "max |coefficient of degree k|",
+            scale: Scale::Log10,
+        },
         &growth,
-        false,
     )?;
     let cancel: Vec<Series> = b
         .aircraft
@@ -362,10 +383,9 @@ fn write_problem_b_plots(dir: &Path, b: &ProblemB) -> Result<()> {
     line_chart(
         &dir.join(PLOTS[4]),
         "Problem B: cancellation log10(‖ΔF_k‖ / ‖F‖) in the reference run against k",
-        "order k",
-        "cancellation (digits)",
+        linear("order k"),
+        linear("cancellation (digits)"),
         &cancel,
-        false,
     )?;
     let eta: Vec<Series> = b
         .synthetic
@@ -373,17 +393,27 @@ fn write_problem_b_plots(dir: &Path, b: &ProblemB) -> Result<()> {
         .flat_map(|f| {
             f.exponents.iter().map(move |e| Series {
                 name: format!("{}: {} (exponent {:.2})", f.name, e.quantity, e.exponent),
-                points: e.points.iter().map(|p| (p[0].log10(), p[1])).collect(),
+                points: e
+                    .points
+                    .iter()
+                    .filter(|p| p[0] > 0.0 && p[1] > 0.0)
+                    .map(|p| (p[0].log10(), p[1].log10()))
+                    .collect(),
             })
         })
         .collect();
     line_chart(
         &dir.join(PLOTS[5]),
         "Problem B: growth rate B against the root separation η (synthetic families)",
-        "log10 η",
-        "B",
+        Axis {
+            label: "root separation η",
+            scale: Scale::Log10,
+        },
+        Axis {
+            label: "B",
+            scale: Scale::Log10,
+        },
         &eta,
-        true,
     )?;
     Ok(())
 }
@@ -538,7 +568,7 @@ pub fn render_markdown(s: &Studies) -> String {
             md += &format!("| {} |", p.rung);
             for (k, v) in p.max_digits_lost.iter().enumerate() {
                 match p.max_certified_bound.get(k).copied().flatten() {
-                    Some(b) => md += &format!(" {v:.1} (bound {b:.1e}) |"),
+                    Some(b) => md += &format!(" {v:.1} (bound {b:.2}) |"),
                     None => md += &format!(" {v:.1} |"),
                 }
             }

@@ -113,3 +113,24 @@ pub fn assert_paper_decompositions(structures: &[serde_json::Value]) {
 pub fn fixture() -> serde_json::Value {
     serde_json::from_str(include_str!("../fixtures/aircraft_reference.json")).unwrap()
 }
+
+/// A number the engine printed, read back exactly: `p/q`, an integer, or a decimal in
+/// scientific form (`-1.25e-14`); `inf`/`nan` are not numbers here.
+///
+/// # Panics
+/// On any other text (a test failure naming it).
+pub fn exact_of(text: &str) -> Rational {
+    let (negative, body) = match text.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, text),
+    };
+    let q = if body.contains('/') {
+        Rational::parse(body)
+            .map(Rational::from)
+            .unwrap_or_else(|e| panic!("'{text}' is not p/q: {e}"))
+    } else {
+        hensel_lab::domain::parse_decimal(body)
+            .unwrap_or_else(|e| panic!("'{text}' is not a decimal: {e}"))
+    };
+    if negative { -q } else { q }
+}
