@@ -39,3 +39,32 @@ fn section_4_3_from_the_command_line() {
     common::assert_paper_decompositions(s);
     assert!(s.iter().all(|d| d["backward_error"].is_string()));
 }
+
+/// Measures far below the f64 range keep their exponent and six digits: a triple root
+/// perturbed by 1e-400 at 2048 bits has a backward error near 1e-400, not 0.
+#[test]
+fn approx_measures_below_the_f64_range() {
+    let v = json_of(&[
+        "sqf",
+        "x^3 - 3*x^2 + 3*x - 1 + 1e-400",
+        "--approx",
+        "--field",
+        "mpfr:2048",
+        "--tol",
+        "1e-300",
+        "--json",
+    ]);
+    assert_eq!(v["tolerance"], "1e-300");
+    let s = &v["structures"][0];
+    assert_eq!(s["multiplicities"][0], 3);
+    for key in ["backward_error", "tolerance_remainder"] {
+        let t = s[key].as_str().unwrap();
+        let x = common::exact_of(t);
+        let lo = common::exact_of("1e-403");
+        let hi = common::exact_of("1e-399");
+        assert!(lo < x && x < hi, "{key} = {t}");
+    }
+    let be = s["backward_error"].as_str().unwrap();
+    let mantissa = be.split('e').next().unwrap().replace('.', "");
+    assert!(mantissa.len() >= 5, "{be}");
+}

@@ -24,6 +24,7 @@ use crate::domain::{
     BallF64Field, BallMpfrField, F64Field, FieldSpec, Magnitude, MpfrField, NumericRing,
     RationalField, RealField, Ring, ZeroTest,
 };
+use crate::encode::number::measure;
 use crate::error::{Error, Result};
 use crate::poly::substitute_values;
 use crate::poly::{DensePoly, MultiPoly, parse_exact};
@@ -414,13 +415,13 @@ fn structure_json<F: RealField>(s: &SqfStructure<F>, var: &str, bits: u32) -> Va
         "centres_scaled": centres(&s.centres_scaled),
         "cofactor": poly_string(&s.cofactor, var, bits),
         "cofactor_scaled": poly_string(&s.cofactor_scaled, "X", bits),
-        "tolerance_remainder": s.tolerance_remainder.to_string(),
+        "tolerance_remainder": measure(s.tolerance_remainder),
         "from_paper_method": s.from_paper_method,
-        "backward_error": s.backward_error.to_string(),
-        "paper_backward_error": s.paper_backward_error.map(|b| b.to_string()),
+        "backward_error": measure(s.backward_error),
+        "paper_backward_error": s.paper_backward_error.map(measure),
         "refined_centres": centres(&s.refined_centres),
         "factors": factors(&s.factors, var),
-        "condition": s.condition.to_string(),
+        "condition": measure(s.condition),
         "iterations": s.iterations,
     })
 }
@@ -448,10 +449,10 @@ fn ladder_output<F: RealField>(
         "scale_convention": "P(X) = s^n C(X/s), C = p/lc(p), X = s*x",
         "leading": num(field, &ladder.leading, bits),
         "working": poly_string(&ladder.working, "X", bits),
-        "tolerance": ladder.tolerance.to_string(),
+        "tolerance": measure(ladder.tolerance),
         "weights": weights_name(ladder.weights),
         "norm": ladder.weights.name(),
-        "rounding_floor": ladder.rounding_floor.to_string(),
+        "rounding_floor": measure(ladder.rounding_floor),
         "candidates": ladder.candidates,
         "structures": structures,
     });
@@ -641,8 +642,8 @@ fn gcd_output<F: RealField>(
         .map(|a| {
             json!({
                 "degree": a.degree,
-                "sigma": a.sigma.to_string(),
-                "backward_error": a.backward_error.map(|b| b.to_string()),
+                "sigma": measure(a.sigma),
+                "backward_error": a.backward_error.map(measure),
             })
         })
         .collect();
@@ -655,11 +656,11 @@ fn gcd_output<F: RealField>(
         "degree": r.degree,
         "cofactors": [poly_string(&r.cofactors.0, var, bits), poly_string(&r.cofactors.1, var, bits)],
         "perturbed": [poly_string(&r.perturbed.0, var, bits), poly_string(&r.perturbed.1, var, bits)],
-        "backward_error": r.backward_error.to_string(),
-        "backward_errors": [r.backward_errors.0.to_string(), r.backward_errors.1.to_string()],
-        "condition": r.condition.to_string(),
-        "tolerance": r.tolerance.to_string(),
-        "rounding_floor": r.rounding_floor.to_string(),
+        "backward_error": measure(r.backward_error),
+        "backward_errors": [measure(r.backward_errors.0), measure(r.backward_errors.1)],
+        "condition": measure(r.condition),
+        "tolerance": measure(r.tolerance),
+        "rounding_floor": measure(r.rounding_floor),
         "weights": weights_name(weights),
         "norm": weights.name(),
         "attempts": attempts,

@@ -103,7 +103,23 @@ pub fn assert_paper_decompositions(structures: &[serde_json::Value]) {
             .iter()
             .find(|x| x["multiplicities"][0] == m)
             .unwrap_or_else(|| panic!("no {m}-fold structure"));
-        assert_eq!(d["tolerance_remainder"], tol);
+        // printed as a measure (six significant digits); the paper's three digits are its
+        // rounding
+        let t = d["tolerance_remainder"].as_str().unwrap();
+        let mantissa = t.split('e').next().unwrap().replace(['.', '-'], "");
+        assert!(
+            mantissa.len() >= 6,
+            "{m}: tolerance {t} has fewer than 6 digits"
+        );
+        assert_eq!(
+            format!("{:.2e}", t.parse::<f64>().unwrap()),
+            tol,
+            "{m}: {t}"
+        );
+        if m == 2 {
+            // 1.24835174e-14 (issue 13, an independent cross-check) to six digits
+            assert_eq!(t, "1.24835e-14");
+        }
         let c: f64 = d["centres_scaled"][0].as_str().unwrap().parse().unwrap();
         assert!((c - centre).abs() <= slack, "{m}: centre {c} vs {centre}");
     }
