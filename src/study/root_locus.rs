@@ -75,6 +75,19 @@ pub fn root_locus(
     })
 }
 
+impl RootLocus {
+    /// The legend entry: the moving parameter and the fixed ones with their values as given,
+    /// e.g. `f_plus varying (alpha_m0 = 1/1000, e_plus = 0)`.
+    pub fn label(&self) -> String {
+        let fixed: Vec<String> = self
+            .fixed
+            .iter()
+            .map(|(n, v)| format!("{n} = {v}"))
+            .collect();
+        format!("{} varying ({})", self.param, fixed.join(", "))
+    }
+}
+
 /// `n + 1` equally spaced exact rationals from `a` to `b`.
 pub fn grid(a: &Rational, b: &Rational, n: u32) -> Vec<Rational> {
     (0..=n)

@@ -269,15 +269,7 @@ pub fn write_plots(dir: &Path, s: &Studies) -> Result<()> {
         s.root_locus
             .iter()
             .map(|l| Series {
-                name: format!(
-                    "{} varying ({})",
-                    l.param,
-                    l.fixed
-                        .iter()
-                        .map(|(n, v)| format!("{n} = {v}"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ),
+                name: l.label(),
                 points: l
                     .points
                     .iter()
