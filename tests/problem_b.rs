@@ -47,7 +47,7 @@ fn digits_lost_is_about_zero_for_one_rounding_and_exact_for_a_known_error() {
     let p = parse_exact("X^2 + X*u/3 - u/7 + 2*u^2/3 + X*u^2/11 + 5/9").unwrap();
     let r = p.change_field(&MpfrField::new(400)).unwrap();
     let c = p.change_field(&F64Field).unwrap();
-    let u = 2f64.powi(-53);
+    let u = Magnitude::pow2(-53);
     let d = digits_lost(&c, &r, u, 2).unwrap();
     for x in d.normwise.iter().chain(&d.coefficientwise).flatten() {
         assert!((LOSS_FLOOR..=0.0).contains(x), "{d:?}");
@@ -66,6 +66,11 @@ fn digits_lost_is_about_zero_for_one_rounding_and_exact_for_a_known_error() {
     assert!((b.normwise[1].unwrap() - want).abs() < 1e-9, "{b:?}");
     assert!((b.coefficientwise[1].unwrap() - want).abs() < 1e-9);
     assert_eq!(b.normwise[0], Some(LOSS_FLOOR));
+    // the same error measured against u = 2^-2048 (an f64 unit roundoff would be 0 here):
+    // −10 + log10(1.5) + 2048·log10(2)
+    let b = digits_lost(&bumped, &r, Magnitude::pow2(-2048), 2).unwrap();
+    let want = -10.0 + 1.5f64.log10() + 2048.0 * 2f64.log10();
+    assert!((b.normwise[1].unwrap() - want).abs() < 1e-9, "{b:?}");
 }
 
 #[test]

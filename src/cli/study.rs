@@ -427,7 +427,7 @@ pub fn write_atomically(path: &Path, text: &str, force: bool) -> Result<()> {
 /// JSON = the whole ladder (every coefficient of every rung).
 ///
 /// # Errors
-/// Bad arguments; a stage that fails on every reference rung.
+/// Bad arguments; a stage whose reference (exact Q, or MPFR above the highest rung) fails.
 pub fn cancellation_report(args: &CancellationInput) -> Result<(String, Value)> {
     let (stage, description) = build_stage(args)?;
     let ladder = run_ladder(&stage, &description, &args.rungs)?;

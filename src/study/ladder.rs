@@ -1,11 +1,12 @@
 //! The precision ladder: one pipeline stage, the same exact input, run over f64, MPFR at
 //! several precisions, ball arithmetic and exact Q, with every output coefficient compared
-//! against the exact (or highest-precision) run.
+//! against a reference: the exact run, or an MPFR run above every rung.
 //!
 //! # What is measured, per output coefficient and rung
 //!
-//! * **relative error** `|v − v_ref| / |v_ref|` against the reference rung (exact Q when it
-//!   is on the ladder and succeeds, otherwise the highest MPFR precision); for a reference
+//! * **relative error** `|v − v_ref| / |v_ref|` against the reference (exact Q when it is
+//!   on the ladder and succeeds, otherwise an extra MPFR run at twice the highest precision,
+//!   [`reference_bits_above`]); for a reference
 //!   value that is zero — exactly, or within the reference's own running error estimate (a
 //!   mathematically zero coefficient computed as rounding residue) — the error is taken
 //!   relative to the largest reference value of its group (the label up to its last `/`:
@@ -28,6 +29,12 @@
 //! Ball rungs that cannot decide a zero test or a division at their precision
 //! ([`Error::InsufficientPrecision`]) are retried with doubled precision (up to 8×); the
 //! precision that succeeded is reported.
+//!
+//! Every measure (relative error, unit roundoff, running error estimate, certified bound,
+//! normwise error) is a [`Magnitude`]: at 2048 bits and above the errors are far below the
+//! f64 range (1e-600 and less) and are still measured, printed with six significant digits
+//! ([`crate::encode::number::measure`]). Values are written at their rung's full precision
+//! ([`Rung::format_value`]).
 
 use crate::algorithms::extended_hensel::hensel_series;
 use crate::algorithms::hensel::split_cluster;
@@ -320,7 +327,7 @@ pub fn stage_outputs<F: LadderField>(
         } => {
             if field.is_exact() {
                 return Err(Error::invalid(
-                    "not run over Q: the branches need square roots that are not rational; the reference is the highest MPFR precision",
+                    "not run over Q: the branches need square roots that are not rational; the reference is MPFR above the highest rung",
                 ));
             }
             let ff = f.change_field(field)?;
@@ -354,7 +361,7 @@ pub fn stage_outputs<F: LadderField>(
             let p: Vec<&str> = params.iter().map(String::as_str).collect();
             let r = taylor_root_newton(&ff, x, &p, &pt, &z, *order).map_err(|e| {
                 if field.is_exact() {
-                    Error::invalid("not run over Q: the root is not rational; the reference is the highest MPFR precision")
+                    Error::invalid("not run over Q: the root is not rational; the reference is MPFR above the highest rung")
                 } else {
                     e
                 }

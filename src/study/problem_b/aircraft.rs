@@ -89,7 +89,7 @@ pub(super) fn measured_run(
         None => {
             let l = lift_f64(&f.change_field(&F64Field)?)?;
             let secs = t.elapsed().as_secs_f64();
-            let u = F64Field.unit_roundoff().to_f64();
+            let u = F64Field.unit_roundoff();
             let a = digits_lost(&l.factors[0], &reference.factors[0], u, order)?;
             let c = digits_lost(&l.factors[1], &reference.factors[1], u, order)?;
             ((a, c, secs), u, 53)
@@ -98,7 +98,7 @@ pub(super) fn measured_run(
             let fld = MpfrField::try_new(p)?;
             let l = lift_mpfr(&f.change_field(&fld)?)?;
             let secs = t.elapsed().as_secs_f64();
-            let u = fld.unit_roundoff().to_f64();
+            let u = fld.unit_roundoff();
             let a = digits_lost(&l.factors[0], &reference.factors[0], u, order)?;
             let c = digits_lost(&l.factors[1], &reference.factors[1], u, order)?;
             ((a, c, secs), u, p)
@@ -328,7 +328,7 @@ pub(super) fn aircraft_split(
     Ok(ClusterSplit {
         multiplicity: m,
         centre,
-        tolerance: dec.tolerance.to_f64(),
+        tolerance: dec.tolerance,
         cluster_roots,
         cofactor_roots,
         separation,

@@ -94,17 +94,17 @@ pub(super) fn extended_study(
             .collect::<Result<Vec<_>>>()?;
         MultiPoly::from_terms(RationalField, chat.vars().clone(), terms)
     };
-    let mut run_vals: Vec<(String, f64, Vec<Vec<Rational>>)> = Vec::new();
+    let mut run_vals: Vec<(String, Magnitude, Vec<Vec<Rational>>)> = Vec::new();
     if opts.f64_run {
         let s = hensel_series(&chat_q.change_field(&F64Field)?, "X", &["alpha_m0"], order)?;
-        run_vals.push(("f64".into(), 2f64.powi(-53), branch_values(&s)?));
+        run_vals.push(("f64".into(), F64Field.unit_roundoff(), branch_values(&s)?));
     }
     for &b in &opts.extended_bits {
         let fld = MpfrField::try_new(b)?;
         let s = hensel_series(&chat_q.change_field(&fld)?, "X", &["alpha_m0"], order)?;
         run_vals.push((
             field_label(Some(b)),
-            fld.unit_roundoff().to_f64(),
+            fld.unit_roundoff(),
             branch_values(&s)?,
         ));
     }

@@ -124,7 +124,7 @@ pub(super) fn log10_float(x: &Float) -> Option<f64> {
 pub fn digits_lost<F: ConvertExact, R: ConvertExact>(
     computed: &MultiPoly<F>,
     reference: &MultiPoly<R>,
-    u: f64,
+    u: Magnitude,
     order: u32,
 ) -> Result<DigitLoss> {
     let bits = 1100u32.max(reference_bits_of(reference) + 64);

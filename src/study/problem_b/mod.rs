@@ -202,7 +202,8 @@ pub struct PrecisionRun {
     /// Its precision in bits.
     pub bits: u32,
     /// Its unit roundoff u.
-    pub unit_roundoff: f64,
+    #[serde(serialize_with = "crate::study::json_numbers::measure_str")]
+    pub unit_roundoff: Magnitude,
     /// Wall-clock time of the construction, seconds.
     pub seconds: f64,
     /// Digits lost by the first factor (the cluster factor).
@@ -243,7 +244,8 @@ pub struct ClusterSplit {
     /// The centre used, `fl64(c_m)` (scaled variable of P).
     pub centre: f64,
     /// The paper's tolerance `‖R‖∞` of the decomposition (the dropped remainder).
-    pub tolerance: f64,
+    #[serde(serialize_with = "crate::study::json_numbers::measure_str")]
+    pub tolerance: Magnitude,
     /// The roots of P(X, 0) in the cluster (scaled variable, re, im).
     pub cluster_roots: Vec<[f64; 2]>,
     /// The other roots of P(X, 0).
