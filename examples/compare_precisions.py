@@ -16,6 +16,7 @@ Any option after the script's own is passed to `study cancellation` unchanged. T
 is `target/release/hensel-lab` if it exists, else `cargo run --release --`.
 """
 import json
+from decimal import Decimal
 import os
 import statistics
 import subprocess
@@ -48,14 +49,16 @@ def main(argv):
             print(f"{r['rung']:>10}  {r['status']}")
             continue
         coeffs = r["coefficients"]
-        bounds = [c["certified_bound"] for c in coeffs if c["certified_bound"] is not None]
+        # numbers are strings: measures keep exponents beyond the f64 range, so Decimal
+        bounds = [Decimal(c["certified_bound"]) for c in coeffs if c["certified_bound"] is not None]
         cancel = r["max_cancellation_digits"]
+        median, worst = float(r["median_digits_lost"]), float(r["max_digits_lost"])
         print(
-            f"{r['rung']:>10} {r['bits_used']:>5} {r['median_digits_lost']:>12.1f} {r['max_digits_lost']:>9.1f}"
-            f" {'' if cancel is None else f'{cancel:.1f}':>11} {max(bounds) if bounds else '':>10}"
+            f"{r['rung']:>10} {r['bits_used']:>5} {median:>12.1f} {worst:>9.1f}"
+            f" {'' if cancel is None else f'{float(cancel):.1f}':>11} {f'{max(bounds):.2e}' if bounds else '':>10}"
         )
         if r["rung"] != ladder["reference"] and r["bits_used"] > 0 and not r["rung"].startswith("ball"):
-            plain.append((r["bits_used"], r["max_digits_lost"]))
+            plain.append((r["bits_used"], worst))
     low = [d for b, d in plain if b <= 64]
     high = [d for b, d in plain if b >= 256]
     if low and high:

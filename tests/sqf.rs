@@ -769,9 +769,11 @@ fn cli_approx_sqf_json() {
     let s = json["structures"].as_array().unwrap();
     assert_eq!(s.len(), 3);
     assert_eq!(s[0]["multiplicities"], serde_json::json!([4]));
-    assert_eq!(s[0]["tolerance_remainder"], "4.46e-6");
-    assert_eq!(s[1]["tolerance_remainder"], "6.77e-11");
-    assert_eq!(s[2]["tolerance_remainder"], "1.25e-14");
+    // the paper's three digits; six are printed (1.24835174e-14: issue 13's cross-check)
+    for (i, printed) in [(0, "4.46e-6"), (1, "6.77e-11"), (2, "1.25e-14")] {
+        common::assert_measure_rounds_to(s[i]["tolerance_remainder"].as_str().unwrap(), printed);
+    }
+    assert_eq!(s[2]["tolerance_remainder"], "1.24835e-14");
     let c3: f64 = s[1]["centres_scaled"][0].as_str().unwrap().parse().unwrap();
     assert!(rounds_to(c3, "7.4044e-6"));
     // centres in the input's variable: divided by the scale
@@ -863,7 +865,8 @@ fn command_line() {
     ]);
     let s = j["structures"].as_array().unwrap();
     assert_eq!(s.len(), 3);
-    assert_eq!(s[2]["tolerance_remainder"], "1.25e-14");
+    // 1.24835174e-14 (issue 13's independent cross-check) with six digits
+    assert_eq!(s[2]["tolerance_remainder"], "1.24835e-14");
     let j = common::json_of(&["sqf", "x^3 - x^2 - x + 1", "--json"]);
     assert_eq!(j["factors"][1]["poly"], "x - 1");
     let j = common::json_of(&["gcd", "x^2 - 1", "x^2 + 2*x + 1", "--json"]);

@@ -125,6 +125,21 @@ pub fn assert_paper_decompositions(structures: &[serde_json::Value]) {
     }
 }
 
+/// A measure printed with six significant digits whose three-digit rounding is `printed`
+/// (e.g. the paper's `4.46e-6`).
+///
+/// # Panics
+/// When either fails (a test failure naming both).
+pub fn assert_measure_rounds_to(measure: &str, printed: &str) {
+    let mantissa = measure.split('e').next().unwrap().replace(['.', '-'], "");
+    assert!(mantissa.len() >= 6, "{measure} has fewer than 6 digits");
+    assert_eq!(
+        format!("{:.2e}", measure.parse::<f64>().unwrap()),
+        printed,
+        "{measure} does not round to {printed}"
+    );
+}
+
 /// The independent SymPy reference values (tests/fixtures/aircraft_reference.json).
 pub fn fixture() -> serde_json::Value {
     serde_json::from_str(include_str!("../fixtures/aircraft_reference.json")).unwrap()
