@@ -105,17 +105,18 @@ pub(super) fn log10_float(x: &Float) -> Option<f64> {
 
 /// Digits lost by `computed` against `reference` at each total degree 0..=order in the
 /// variables after the first (the parameters; the first variable is X), relative to the unit
-/// roundoff `u` (module docs for the definitions). Both polynomials must have the same
+/// roundoff `u` (a [`Magnitude`]: any precision, no f64 underflow; module docs for the
+/// definitions). Both polynomials must have the same
 /// variable list.
 ///
 /// ```
-/// use hensel_lab::domain::{F64Field, MpfrField, Ring};
+/// use hensel_lab::domain::{F64Field, Magnitude, MpfrField, Ring};
 /// use hensel_lab::poly::parse_exact;
 /// use hensel_lab::study::problem_b::digits_lost;
 /// let q = parse_exact("X + u/3 + u^2/7").unwrap();
 /// let r = q.change_field(&MpfrField::new(300)).unwrap();
 /// let c = q.change_field(&F64Field).unwrap(); // one rounding: at most u relative
-/// let d = digits_lost(&c, &r, 2f64.powi(-53), 2).unwrap();
+/// let d = digits_lost(&c, &r, Magnitude::pow2(-53), 2).unwrap();
 /// assert!(d.normwise.iter().flatten().all(|&x| x <= 0.0 && x > -2.0));
 /// ```
 ///
