@@ -408,7 +408,7 @@ pub fn build_stage(args: &CancellationInput) -> Result<(Stage, String)> {
 /// JSON = the whole ladder (every coefficient of every rung).
 ///
 /// # Errors
-/// Bad arguments; a stage that fails on every reference rung.
+/// Bad arguments; a stage whose reference (exact Q, or MPFR above the highest rung) fails.
 pub fn cancellation_report(args: &CancellationInput) -> Result<(String, Value)> {
     let csv = prepare_csv(args.csv.as_deref(), args.force)?;
     let (stage, description) = build_stage(args)?;

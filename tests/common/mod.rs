@@ -103,7 +103,23 @@ pub fn assert_paper_decompositions(structures: &[serde_json::Value]) {
             .iter()
             .find(|x| x["multiplicities"][0] == m)
             .unwrap_or_else(|| panic!("no {m}-fold structure"));
-        assert_eq!(d["tolerance_remainder"], tol);
+        // printed as a measure (six significant digits); the paper's three digits are its
+        // rounding
+        let t = d["tolerance_remainder"].as_str().unwrap();
+        let mantissa = t.split('e').next().unwrap().replace(['.', '-'], "");
+        assert!(
+            mantissa.len() >= 6,
+            "{m}: tolerance {t} has fewer than 6 digits"
+        );
+        assert_eq!(
+            format!("{:.2e}", t.parse::<f64>().unwrap()),
+            tol,
+            "{m}: {t}"
+        );
+        if m == 2 {
+            // 1.24835174e-14 (issue 13, an independent cross-check) to six digits
+            assert_eq!(t, "1.24835e-14");
+        }
         // a centre is {re, im}; a part is a number string or, over balls, {mid, rad}
         let re = &d["centres_scaled"][0]["re"];
         let text = re.as_str().or(re["mid"].as_str()).unwrap();
@@ -116,7 +132,43 @@ pub fn assert_paper_decompositions(structures: &[serde_json::Value]) {
     }
 }
 
+/// A measure printed with six significant digits whose three-digit rounding is `printed`
+/// (e.g. the paper's `4.46e-6`).
+///
+/// # Panics
+/// When either fails (a test failure naming both).
+pub fn assert_measure_rounds_to(measure: &str, printed: &str) {
+    let mantissa = measure.split('e').next().unwrap().replace(['.', '-'], "");
+    assert!(mantissa.len() >= 6, "{measure} has fewer than 6 digits");
+    assert_eq!(
+        format!("{:.2e}", measure.parse::<f64>().unwrap()),
+        printed,
+        "{measure} does not round to {printed}"
+    );
+}
+
 /// The independent SymPy reference values (tests/fixtures/aircraft_reference.json).
 pub fn fixture() -> serde_json::Value {
     serde_json::from_str(include_str!("../fixtures/aircraft_reference.json")).unwrap()
+}
+
+/// A number the engine printed, read back exactly: `p/q`, an integer, or a decimal in
+/// scientific form (`-1.25e-14`); `inf`/`nan` are not numbers here.
+///
+/// # Panics
+/// On any other text (a test failure naming it).
+pub fn exact_of(text: &str) -> Rational {
+    let (negative, body) = match text.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, text),
+    };
+    let q = if body.contains('/') {
+        Rational::parse(body)
+            .map(Rational::from)
+            .unwrap_or_else(|e| panic!("'{text}' is not p/q: {e}"))
+    } else {
+        hensel_lab::domain::parse_decimal(body)
+            .unwrap_or_else(|e| panic!("'{text}' is not a decimal: {e}"))
+    };
+    if negative { -q } else { q }
 }
