@@ -296,7 +296,8 @@ fn tolerances_far_below_the_f64_range_are_kept() {
             field,
             "--json",
         ]);
-        assert_eq!(v["tolerance"], "1.00e-400", "{field}");
+        // the typed 1e-400, a measure with six significant digits (trailing zeros dropped)
+        assert_eq!(v["tolerance"], "1e-400", "{field}");
     }
     for bad in ["nan", "1/x", "1e", "-1", "0"] {
         assert_refused_naming(

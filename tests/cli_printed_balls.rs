@@ -66,12 +66,13 @@ fn series_over_balls_prints_radii_that_hold() {
             String::from_utf8_lossy(&out.stderr)
         );
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        let terms = v["terms"].as_array().unwrap();
+        // the schema's polynomial: terms {exp, coeff}, a ball coefficient {mid, rad}
+        let terms = v["series"]["terms"].as_array().unwrap();
         assert_eq!(terms.len(), 9, "{v:#}");
         for t in terms {
-            let k = t["degree"].as_u64().unwrap() as u32;
-            let mid = decimal(t["coeff"].as_str().unwrap());
-            let radius = decimal(t["radius"].as_str().expect("a radius over balls"));
+            let k = t["exp"][0].as_u64().unwrap() as u32;
+            let mid = decimal(t["coeff"]["mid"].as_str().unwrap());
+            let radius = decimal(t["coeff"]["rad"].as_str().expect("a radius over balls"));
             let exact = sqrt_nine_coefficient(k);
             assert!(
                 Rational::from(&exact - &mid).abs() <= radius,
@@ -84,8 +85,8 @@ fn series_over_balls_prints_radii_that_hold() {
             );
         }
         // the root 3 is exact
-        assert_eq!(v["root"], "3e0");
-        assert_eq!(v["root_radius"], "0");
+        assert_eq!(v["root"]["mid"], "3e0");
+        assert_eq!(v["root"]["rad"], "0");
         // the text shows the same balls
         let text = Command::new(cargo_bin("hensel-lab"))
             .args(&args[..args.len() - 1])
@@ -95,8 +96,8 @@ fn series_over_balls_prints_radii_that_hold() {
         for t in terms {
             let ball = format!(
                 "{} ± {}",
-                t["coeff"].as_str().unwrap(),
-                t["radius"].as_str().unwrap()
+                t["coeff"]["mid"].as_str().unwrap(),
+                t["coeff"]["rad"].as_str().unwrap()
             );
             assert!(text.contains(&ball), "{ball} in {text}");
         }
@@ -117,7 +118,7 @@ fn series_over_balls_prints_radii_that_hold() {
         .output()
         .unwrap();
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert!(v["terms"][0].get("radius").is_none() && v.get("root_radius").is_none());
+    assert!(v["series"]["terms"][0]["coeff"].is_string() && v["root"].is_string());
 }
 
 #[test]
@@ -146,32 +147,37 @@ fn hensel_over_balls_prints_every_coefficient_as_a_ball() {
         String::from_utf8_lossy(&out.stderr)
     );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let balls = v["factor_balls"]
-        .as_array()
-        .expect("factor_balls over balls");
+    // every coefficient of every factor is a ball {mid, rad}; exponents are (X, u)
+    let balls = v["factors"].as_array().expect("factors");
     assert_eq!(balls.len(), 2, "{v:#}");
     // the exact factors: X − 1 − u and X + 2
     let exact = [
         vec![
-            ("X", Rational::from(1)),
-            ("u", Rational::from(-1)),
-            ("", Rational::from(-1)),
+            ([1, 0], Rational::from(1)),
+            ([0, 1], Rational::from(-1)),
+            ([0, 0], Rational::from(-1)),
         ],
-        vec![("X", Rational::from(1)), ("", Rational::from(2))],
+        vec![([1, 0], Rational::from(1)), ([0, 0], Rational::from(2))],
     ];
     for (g, want) in balls.iter().zip(&exact) {
-        for b in g.as_array().unwrap() {
-            let m = b["monomial"].as_str().unwrap();
+        for t in g["terms"].as_array().unwrap() {
+            let m: Vec<u64> = t["exp"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|d| d.as_u64().unwrap())
+                .collect();
             let value = want
                 .iter()
-                .find(|(w, _)| *w == m)
+                .find(|(w, _)| w[..] == m[..])
                 .map(|(_, c)| c.clone())
                 .unwrap_or_default();
+            let b = &t["coeff"];
             let mid = decimal(b["mid"].as_str().unwrap());
-            let r = decimal(b["radius"].as_str().unwrap());
+            let r = decimal(b["rad"].as_str().unwrap());
             assert!(
                 Rational::from(&value - &mid).abs() <= r,
-                "{m}: {value} not in {b}"
+                "{m:?}: {value} not in {b}"
             );
         }
     }

@@ -369,7 +369,6 @@ fn term_order_is_the_same_at_f64_and_1000_bits() {
 
 /// The canonical root order of docs/json.md is the same at f64 and at 1000 bits.
 #[test]
-#[ignore = "the canonical root order is being put into `roots` on another branch; un-ignore when it lands"]
 fn root_order_is_the_same_at_f64_and_1000_bits() {
     // roots of x^4 + 1: e^{±iπ/4}, e^{±3iπ/4}; the canonical order is by real part, then the
     // negative imaginary part first

@@ -86,6 +86,7 @@ impl Envelope {
     /// keys in one object. A body key that is an envelope key is replaced by the envelope's value; a
     /// body that is not an object becomes `{"result": body}`.
     pub fn wrap(&self, body: Value) -> Value {
+        let body = floats_as_strings(body);
         let mut out = Map::new();
         out.insert("schema".into(), json!(SCHEMA));
         out.insert("command".into(), json!(self.command));
@@ -104,6 +105,33 @@ impl Envelope {
             }
         }
         Value::Object(out)
+    }
+}
+
+/// `value` with every JSON float replaced by its number string ([`f64_full`]: the shortest
+/// decimal that reads back the same double); integers, strings and the structure are kept.
+///
+/// The values computed in f64 by design (line fits, log10 series, timings, plot data) are
+/// built as JSON floats by serde; this pass puts them into the schema's one number form, at
+/// their full f64 precision, so that no document carries a JSON float.
+///
+/// ```
+/// use hensel_lab::encode::json::floats_as_strings;
+/// let v = floats_as_strings(serde_json::json!({"a": 0.1, "n": 3, "list": [1.5e-300, "x"]}));
+/// assert_eq!(v, serde_json::json!({"a": "1e-1", "n": 3, "list": ["1.5e-300", "x"]}));
+/// ```
+pub fn floats_as_strings(value: Value) -> Value {
+    match value {
+        Value::Number(n) if !(n.is_i64() || n.is_u64()) => {
+            Value::String(n.as_f64().map_or_else(|| n.to_string(), f64_full))
+        }
+        Value::Array(items) => Value::Array(items.into_iter().map(floats_as_strings).collect()),
+        Value::Object(map) => Value::Object(
+            map.into_iter()
+                .map(|(k, v)| (k, floats_as_strings(v)))
+                .collect(),
+        ),
+        other => other,
     }
 }
 

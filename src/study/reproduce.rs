@@ -549,7 +549,8 @@ pub fn report_json(items: &[Item], studies: Option<&Studies>) -> serde_json::Val
             serde_json::json!([])
         };
     }
-    json
+    // values computed in f64 by design (fits, log10 series, plot data) as number strings
+    crate::encode::json::floats_as_strings(json)
 }
 
 /// Writes the report's files into the (fresh, temporary) directory `tmp`.
