@@ -749,7 +749,7 @@ fn check_power_size(
             "this power is too costly to expand: {}",
             Limit::Cost.message(
                 &format!(
-                    "the estimated cost of its last product (about {cost:.2e} coefficient products)"
+                    "the estimated cost of its last product (coefficient products of p^⌈n/2⌉ · p^⌊n/2⌋)"
                 ),
                 format!("{cost:.2e}"),
                 max_cost
