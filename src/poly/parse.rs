@@ -748,9 +748,7 @@ fn check_power_size(
         return Err(format!(
             "this power is too costly to expand: {}",
             Limit::Cost.message(
-                &format!(
-                    "the estimated cost of its last product (coefficient products of p^⌈n/2⌉ · p^⌊n/2⌋)"
-                ),
+                "the estimated cost of its last product (coefficient products of p^⌈n/2⌉ · p^⌊n/2⌋)",
                 format!("{cost:.2e}"),
                 max_cost
             )
