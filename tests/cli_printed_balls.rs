@@ -2,32 +2,11 @@
 //! coefficient with its radius, and the printed statement `|c − mid| ≤ radius`, read back
 //! exactly from the decimal strings, holds for the exact Taylor coefficients.
 
+mod common;
+
 use assert_cmd::cargo::cargo_bin;
 use rug::{Integer, Rational};
 use std::process::Command;
-
-fn ten_pow(k: i64) -> Rational {
-    let p = Rational::from(Integer::from(Integer::u_pow_u(10, k.unsigned_abs() as u32)));
-    if k >= 0 { p } else { p.recip() }
-}
-
-/// The exact value of a printed decimal `[-]d[.ddd]e[-]N` or `0`.
-fn decimal(s: &str) -> Rational {
-    let (neg, body) = match s.strip_prefix('-') {
-        Some(b) => (true, b),
-        None => (false, s),
-    };
-    let v = if body == "0" {
-        Rational::new()
-    } else {
-        let (mant, exp) = body.split_once('e').expect("an exponent");
-        let exp: i64 = exp.parse().unwrap();
-        let (int, frac) = mant.split_once('.').unwrap_or((mant, ""));
-        let digits: Integer = format!("{int}{frac}").parse().unwrap();
-        Rational::from(digits) * ten_pow(exp - frac.len() as i64)
-    };
-    if neg { -v } else { v }
-}
 
 /// The Taylor coefficients of √(9 + u) = 3·√(1 + u/9): 3·binom(1/2, k)·9^-k.
 fn sqrt_nine_coefficient(k: u32) -> Rational {
@@ -71,8 +50,8 @@ fn series_over_balls_prints_radii_that_hold() {
         assert_eq!(terms.len(), 9, "{v:#}");
         for t in terms {
             let k = t["exp"][0].as_u64().unwrap() as u32;
-            let mid = decimal(t["coeff"]["mid"].as_str().unwrap());
-            let radius = decimal(t["coeff"]["rad"].as_str().expect("a radius over balls"));
+            let mid = common::decimal(t["coeff"]["mid"].as_str().unwrap());
+            let radius = common::decimal(t["coeff"]["rad"].as_str().expect("a radius over balls"));
             let exact = sqrt_nine_coefficient(k);
             assert!(
                 Rational::from(&exact - &mid).abs() <= radius,
@@ -173,8 +152,8 @@ fn hensel_over_balls_prints_every_coefficient_as_a_ball() {
                 .map(|(_, c)| c.clone())
                 .unwrap_or_default();
             let b = &t["coeff"];
-            let mid = decimal(b["mid"].as_str().unwrap());
-            let r = decimal(b["rad"].as_str().unwrap());
+            let mid = common::decimal(b["mid"].as_str().unwrap());
+            let r = common::decimal(b["rad"].as_str().unwrap());
             assert!(
                 Rational::from(&value - &mid).abs() <= r,
                 "{m:?}: {value} not in {b}"

@@ -3,8 +3,10 @@
 //! construction (the cases of issue 13), and the root order is the same at f64 and at
 //! 1000 bits.
 
+mod common;
+
 use assert_cmd::cargo::cargo_bin;
-use rug::{Integer, Rational};
+use rug::Rational;
 use serde_json::Value;
 use std::process::Command;
 
@@ -34,31 +36,8 @@ fn roots_text(args: &[&str]) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
-fn ten_pow(k: i64) -> Rational {
-    let p = Rational::from(Integer::from(Integer::u_pow_u(10, k.unsigned_abs() as u32)));
-    if k >= 0 { p } else { p.recip() }
-}
-
-/// The exact value of a printed decimal `[-]d[.ddd]e[-]N` or `0`.
-fn decimal(s: &str) -> Rational {
-    let (neg, body) = match s.strip_prefix('-') {
-        Some(b) => (true, b),
-        None => (false, s),
-    };
-    let v = if body == "0" {
-        Rational::new()
-    } else {
-        let (mant, exp) = body.split_once('e').expect("an exponent");
-        let exp: i64 = exp.parse().unwrap();
-        let (int, frac) = mant.split_once('.').unwrap_or((mant, ""));
-        let digits: Integer = format!("{int}{frac}").parse().unwrap();
-        Rational::from(digits) * ten_pow(exp - frac.len() as i64)
-    };
-    if neg { -v } else { v }
-}
-
 fn field(r: &Value, name: &str) -> Rational {
-    decimal(
+    common::decimal(
         r[name]
             .as_str()
             .unwrap_or_else(|| panic!("{name} is a string: {r}")),
@@ -98,7 +77,7 @@ fn assert_discs_hold(v: &Value, known: &[(Rational, Rational, u64)], target: Opt
             assert!(err2 == 0, "{r}");
         } else {
             let d: i64 = digits.parse().expect("an integer digit count");
-            let bound = ten_pow(-d);
+            let bound = common::ten_pow(-d);
             assert!(err2 <= size2 * Rational::from(&bound * &bound), "{r}");
             if let Some(t) = target {
                 assert!(d >= i64::from(t), "{digits} digits, {t} asked: {r}");
@@ -180,7 +159,7 @@ fn near_double_root_with_a_complex_pair_at_20_digits() {
 fn roots_beyond_the_f64_range() {
     // x^2 + 1e400*x: 0 and −10^400
     let v = roots_json(&["x^2 + 1e400*x"]);
-    let known = [(zero(), zero(), 1), (-ten_pow(400), zero(), 1)];
+    let known = [(zero(), zero(), 1), (-common::ten_pow(400), zero(), 1)];
     assert_discs_hold(&v, &known, Some(30));
 }
 

@@ -9,6 +9,8 @@
 //!
 //! 2,000 cases by default; `HENSEL_TEST_CASES=N` runs `N`.
 
+mod common;
+
 use hensel_lab::algorithms::roots::{
     PrintedRoot, RootKind, RootOptions, RootSet, roots_exact_complex_with, roots_exact_with,
     roots_f64,
@@ -31,33 +33,6 @@ fn cases() -> u32 {
         .unwrap_or(DEFAULT_CASES)
 }
 
-fn ten_pow(k: i64) -> Rational {
-    let p = Rational::from(Integer::from(Integer::u_pow_u(10, k.unsigned_abs() as u32)));
-    if k >= 0 { p } else { p.recip() }
-}
-
-/// The exact value of a printed decimal `[-]d[.ddd]e[-]N` or `0` (independent of the
-/// library's readers).
-fn decimal(s: &str) -> Rational {
-    let (neg, body) = match s.strip_prefix('-') {
-        Some(b) => (true, b),
-        None => (false, s),
-    };
-    let v = if body == "0" {
-        Rational::new()
-    } else {
-        let (mant, exp) = body
-            .split_once('e')
-            .unwrap_or_else(|| panic!("no exponent in {s:?}"));
-        let exp: i64 = exp.parse().unwrap();
-        let (int, frac) = mant.split_once('.').unwrap_or((mant, ""));
-        assert!(int.len() == 1 && int != "0", "not normalised: {s:?}");
-        let digits: Integer = format!("{int}{frac}").parse().unwrap();
-        Rational::from(digits) * ten_pow(exp - frac.len() as i64)
-    };
-    if neg { -v } else { v }
-}
-
 /// A printed disc read back exactly.
 #[derive(Debug)]
 struct Disc {
@@ -73,9 +48,9 @@ struct Disc {
 fn read(p: &PrintedRoot) -> Disc {
     assert_ne!(p.disc.radius, "inf", "an infinite printed radius: {p:?}");
     Disc {
-        re: decimal(&p.disc.re),
-        im: decimal(&p.disc.im),
-        r: decimal(&p.disc.radius),
+        re: common::decimal(&p.disc.re),
+        im: common::decimal(&p.disc.im),
+        r: common::decimal(&p.disc.radius),
         mult: p.multiplicity,
         digits: p.disc.digits,
         certified: p.certified,
@@ -200,7 +175,7 @@ fn check(set: &RootSet, known: &[Known], what: &str) -> Result<(), TestCaseError
                 CertifiedDigits::AtLeast(n) => {
                     let size2 = sq(re) + sq(im);
                     prop_assert!(
-                        err2 <= size2 * sq(&ten_pow(-i64::from(n))),
+                        err2 <= size2 * sq(&common::ten_pow(-i64::from(n))),
                         "{}: {} digits claimed for {:?} in {:?}",
                         what,
                         n,
@@ -327,7 +302,7 @@ fn known_roots(parts: &[Part], scale: &Rational) -> Vec<Known> {
                 let m1 = take(m1, 1, &mut left);
                 let m2 = take(m2, 1, &mut left);
                 let x = Rational::from((k, d));
-                let y = Rational::from(&x + &ten_pow(-e));
+                let y = Rational::from(&x + &common::ten_pow(-e));
                 for (z, m) in [(x, m1), (y, m2)] {
                     if m > 0 {
                         out.push(Known {
@@ -498,7 +473,7 @@ proptest! {
         e in scale(),
         how in solver(),
     ) {
-        let known = known_roots(&parts, &ten_pow(e));
+        let known = known_roots(&parts, &common::ten_pow(e));
         prop_assume!(!known.is_empty());
         let (re, im) = expand(&known);
         let (set, what) = solve(&re, &im, &how)?;
@@ -539,7 +514,10 @@ fn the_issue_cases_hold_when_printed() {
             ],
             20,
         ),
-        (vec![exact(Rational::new(), 1), exact(-ten_pow(400), 1)], 30),
+        (
+            vec![exact(Rational::new(), 1), exact(-common::ten_pow(400), 1)],
+            30,
+        ),
     ];
     for (known, digits) in cases {
         let (re, im) = expand(&known);
@@ -556,9 +534,12 @@ fn the_issue_cases_hold_when_printed() {
 
 #[test]
 fn the_readers_of_this_file_are_right() {
-    assert_eq!(decimal("-1.25e-2"), Rational::from((-1, 80)));
-    assert_eq!(decimal("3e400"), Rational::from(3) * ten_pow(400));
-    assert_eq!(decimal("0"), Rational::new());
+    assert_eq!(common::decimal("-1.25e-2"), Rational::from((-1, 80)));
+    assert_eq!(
+        common::decimal("3e400"),
+        Rational::from(3) * common::ten_pow(400)
+    );
+    assert_eq!(common::decimal("0"), Rational::new());
     // √2 ∈ [1.41, 1.42], not in [1.415, 1.42]; −√2 by the mirrored centre
     let disc = |c: (i64, u32), r: (i64, u32)| Disc {
         re: Rational::from(c),

@@ -172,3 +172,41 @@ pub fn exact_of(text: &str) -> Rational {
     };
     if negative { -q } else { q }
 }
+
+/// The exact value of a printed decimal `[-]d[.ddd]e[-]N` or `0`, read by hand (independent
+/// of the library's own decimal readers, so a test of the printing does not trust them).
+///
+/// # Panics
+/// On text of another form (a test failure).
+pub fn decimal(s: &str) -> Rational {
+    let (neg, body) = match s.strip_prefix('-') {
+        Some(b) => (true, b),
+        None => (false, s),
+    };
+    let v = if body == "0" {
+        Rational::new()
+    } else {
+        let (mant, exp) = body
+            .split_once('e')
+            .unwrap_or_else(|| panic!("'{s}' has no exponent"));
+        let exp: i64 = exp.parse().unwrap();
+        let (int, frac) = mant.split_once('.').unwrap_or((mant, ""));
+        let digits: rug::Integer = format!("{int}{frac}").parse().unwrap();
+        let k = exp - frac.len() as i64;
+        let p = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(
+            10,
+            k.unsigned_abs() as u32,
+        )));
+        Rational::from(digits) * if k >= 0 { p } else { p.recip() }
+    };
+    if neg { -v } else { v }
+}
+
+/// The exact power 10^k of an integer k of any sign.
+pub fn ten_pow(k: i64) -> Rational {
+    let p = Rational::from(rug::Integer::from(rug::Integer::u_pow_u(
+        10,
+        k.unsigned_abs() as u32,
+    )));
+    if k >= 0 { p } else { p.recip() }
+}
