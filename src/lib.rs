@@ -29,6 +29,7 @@
 //! * [`poly`] — dense univariate and sparse multivariate polynomials, truncated multivariate
 //!   power series, the text format.
 //! * [`error`] — the one error type.
+//! * [`progress`] — progress reports of the order-by-order loops, shown by a front end.
 //! * [`encode`] — how values leave the engine: exact, round-trip and directed decimal spellings.
 //! * [`algorithms`] — GCDs (exact, modular, approximate), square-free decompositions,
 //!   certified roots, series roots, eigen-perturbation, the Hensel constructions.
@@ -58,6 +59,7 @@ pub mod matrix;
 pub mod model;
 pub mod poly;
 pub mod prelude;
+pub mod progress;
 pub mod safe_write;
 pub mod study;
 

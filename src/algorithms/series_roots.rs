@@ -212,6 +212,11 @@ pub fn taylor_root_newton<F: NumericField>(
     );
     let mut known = 0u32;
     while known < order {
+        crate::progress::report(
+            "Taylor root (Newton): order",
+            u64::from(known),
+            u64::from(order),
+        );
         let next = (2 * known + 1).min(order);
         let xe = Series::new(xs.to_poly(), next);
         let fx = eval_at_series(&g, &xe, next);

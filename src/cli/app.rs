@@ -159,7 +159,13 @@ where
     T: Into<std::ffi::OsString> + Clone,
 {
     super::interrupt::install();
-    match execute(argv) {
+    // a bar for long order-by-order loops, on a terminal only
+    let progress = super::output::TerminalProgress::install_if_terminal();
+    let outcome = execute(argv);
+    if let Some(p) = progress {
+        p.finish();
+    }
+    match outcome {
         Outcome::Ran { result, output } => emit(result, output),
         Outcome::Usage(e) => emit_parse_error(&e),
     }

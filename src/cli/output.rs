@@ -100,9 +100,11 @@ pub struct Progress {
 }
 
 impl Progress {
-    /// A reporter for `total` steps, timed from now.
+    /// A reporter for `total` steps, timed from now. A command with steps of its own shows
+    /// those: the library's order-by-order reports ([`TerminalProgress`]) are switched off.
     pub fn new(total: u64) -> Self {
         use std::io::IsTerminal;
+        crate::progress::clear();
         let bar = std::io::stderr().is_terminal().then(|| {
             let bar = indicatif::ProgressBar::new(total);
             if let Ok(style) = indicatif::ProgressStyle::with_template(
@@ -140,6 +142,65 @@ impl Progress {
     pub fn finish(&self) {
         if let Some(b) = &self.bar {
             b.finish_and_clear();
+        }
+    }
+}
+
+/// The command line's [`crate::progress::ProgressSink`]: one bar on stderr for the running
+/// order-by-order loop (`Hensel lift: order 37/200`), drawn only when stderr is a terminal
+/// and removed before the result is printed.
+pub struct TerminalProgress {
+    bar: std::sync::Mutex<Option<(String, indicatif::ProgressBar)>>,
+}
+
+impl TerminalProgress {
+    /// Installs a terminal reporter when stderr is a terminal; `None` (and nothing installed)
+    /// otherwise, so pipes, files and tests never see a bar.
+    pub fn install_if_terminal() -> Option<std::sync::Arc<TerminalProgress>> {
+        use std::io::IsTerminal;
+        if !std::io::stderr().is_terminal() {
+            return None;
+        }
+        let sink = std::sync::Arc::new(TerminalProgress {
+            bar: std::sync::Mutex::new(None),
+        });
+        crate::progress::install(sink.clone());
+        Some(sink)
+    }
+
+    /// Uninstalls the reporter and removes its bar from the terminal.
+    pub fn finish(&self) {
+        crate::progress::clear();
+        if let Ok(mut bar) = self.bar.lock()
+            && let Some((_, b)) = bar.take()
+        {
+            b.finish_and_clear();
+        }
+    }
+}
+
+impl crate::progress::ProgressSink for TerminalProgress {
+    fn report(&self, task: &str, done: u64, total: u64) {
+        let Ok(mut slot) = self.bar.lock() else {
+            return;
+        };
+        let same = matches!(&*slot, Some((t, _)) if t == task);
+        if !same {
+            if let Some((_, old)) = slot.take() {
+                old.finish_and_clear();
+            }
+            let bar = indicatif::ProgressBar::new(total);
+            if let Ok(style) = indicatif::ProgressStyle::with_template(
+                "{msg} {pos}/{len} {bar:30} {elapsed_precise}",
+            ) {
+                bar.set_style(style);
+            }
+            bar.set_message(task.to_string());
+            *slot = Some((task.to_string(), bar));
+        }
+        if let Some((_, bar)) = &*slot {
+            bar.set_length(total);
+            bar.set_position(done);
         }
     }
 }

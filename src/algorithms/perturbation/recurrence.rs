@@ -213,6 +213,11 @@ where
     let mut lambda = vec![konst(sys.zeta())];
     let mut vectors = vec![v0.clone()];
     for k in 1..=order as usize {
+        crate::progress::report(
+            "eigen-perturbation series: order",
+            k as u64 - 1,
+            u64::from(order),
+        );
         // b = −Σ_d A_d v^(k−d) + Σ_{j=1}^{k−1} λ^(j) v^(k−j); `scale` = the largest summand
         let mut b = vec![zero.clone(); n];
         let mut scale = Magnitude::ZERO;
