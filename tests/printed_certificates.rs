@@ -172,6 +172,8 @@ fn check(set: &RootSet, known: &[Known], what: &str) -> Result<(), TestCaseError
                 CertifiedDigits::Exact => {
                     prop_assert!(err2 == 0, "{}: an 'exact' centre is off: {:?}", what, d)
                 }
+                // zero digits claim nothing (a disc reaching, or nearly, the origin)
+                CertifiedDigits::AtLeast(0) => {}
                 CertifiedDigits::AtLeast(n) => {
                     let size2 = sq(re) + sq(im);
                     prop_assert!(

@@ -26,7 +26,9 @@ use rug::{Integer, Rational};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum CertifiedDigits {
     /// At least this many: `radius / (|centre| − radius) ≤ 10^-d`, a floor (never rounded
-    /// up); 0 when the disc reaches the origin.
+    /// up). `AtLeast(0)` claims nothing: it is also what a disc with `2·radius > |centre|`
+    /// gets (one that may reach the origin, or hold points more than twice as far from the
+    /// centre as the centre is from 0); from 1 on, the bound holds.
     AtLeast(u32),
     /// The radius is zero: the centre is the value.
     Exact,
