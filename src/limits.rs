@@ -354,6 +354,41 @@ pub fn check_series_work(what: &str, k: u64, m: u64, factor: u64) -> Result<()> 
     Ok(())
 }
 
+/// The estimated work of an iteration on a degree-`n` univariate polynomial whose cost grows
+/// like `n^power` coefficient operations (times `factor`), checked against the cost limit
+/// before it starts: certified roots are `100·n²` (about a hundred simultaneous Aberth
+/// sweeps of `n²` products each, measured: degree 1000 in 4 s), the approximate square-free
+/// ladder `n⁴` (an approximate GCD of `O(n³)` for each of up to `n` candidates).
+///
+/// ```
+/// use hensel_lab::limits::check_univariate_work;
+/// assert!(check_univariate_work("certified roots", 1000, 2, 100).is_ok());
+/// let e = check_univariate_work("certified roots", 1_000_000, 2, 100).unwrap_err();
+/// assert!(e.to_string().contains("--max-cost"), "{e}");
+/// ```
+///
+/// # Errors
+/// [`Error::InvalidInput`] naming the estimate, the cost limit and how to raise it.
+pub fn check_univariate_work(what: &str, n: u64, power: u32, factor: u64) -> Result<()> {
+    let cost = (n as f64).powi(power as i32) * factor.max(1) as f64;
+    let max = current().max_cost;
+    if cost > max as f64 {
+        let times = if factor > 1 {
+            format!("{factor} · ")
+        } else {
+            String::new()
+        };
+        return Err(Limit::Cost.exceeded(
+            &format!(
+                "the estimated cost of {what} (degree n = {n}: {times}n^{power} coefficient operations)"
+            ),
+            format!("{cost:.3e}"),
+            max,
+        ));
+    }
+    Ok(())
+}
+
 /// Reads all of `reader` as UTF-8 text, at most [`Limits::max_input_bytes`]; `name` names
 /// the source in errors (a path or `<stdin>`).
 ///

@@ -100,6 +100,8 @@ pub fn roots_command(args: &RootsArgs) -> Result<(String, Value)> {
             "the zero polynomial has every number as a root",
         ));
     }
+    let degree = re.degree().max(im.degree()).unwrap_or(0) as u64;
+    crate::limits::check_univariate_work("certified roots", degree, 2, 100)?;
     let (set, mode): (RootSet, String) = if f64_mode {
         if !im.is_zero() {
             return Err(Error::invalid("--f64 takes real coefficients"));

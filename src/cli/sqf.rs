@@ -225,6 +225,12 @@ pub fn sqf_report(args: &SqfInput) -> Result<(String, Value)> {
         }
         return exact_sqf(&p, &var);
     }
+    crate::limits::check_univariate_work(
+        "the approximate square-free ladder",
+        p.degree().unwrap_or(0) as u64,
+        4,
+        1,
+    )?;
     let tol = match &args.tol {
         Some(t) => parse_tolerance(t)?,
         None => Magnitude::from_f64(1e-3),
