@@ -335,7 +335,17 @@ pub fn series_work_cost(k: u64, m: u64) -> f64 {
 /// [`Error::InvalidInput`] naming the order or the estimate, the limit and how to raise it.
 pub fn check_series_work(what: &str, k: u64, m: u64, factor: u64) -> Result<()> {
     check(Limit::Order, &format!("the order of {what}"), k)?;
-    let cost = series_work_cost(k, m) * factor.max(1) as f64;
+    check_cost(series_work_cost(k, m), factor, |times| {
+        format!(
+            "the estimated cost of {what} (order k = {k} in m = {m} parameters: {times}C(k + 2m + 1, 2m + 1) coefficient products)"
+        )
+    })
+}
+
+/// `base · factor` against the cost limit; `describe` gets the factor as a prefix (`"4 · "`,
+/// or nothing for 1) and says what is estimated.
+fn check_cost(base: f64, factor: u64, describe: impl Fn(&str) -> String) -> Result<()> {
+    let cost = base * factor.max(1) as f64;
     let max = current().max_cost;
     if cost > max as f64 {
         let times = if factor > 1 {
@@ -343,13 +353,7 @@ pub fn check_series_work(what: &str, k: u64, m: u64, factor: u64) -> Result<()> 
         } else {
             String::new()
         };
-        return Err(Limit::Cost.exceeded(
-            &format!(
-                "the estimated cost of {what} (order k = {k} in m = {m} parameters: {times}C(k + 2m + 1, 2m + 1) coefficient products)"
-            ),
-            format!("{cost:.3e}"),
-            max,
-        ));
+        return Err(Limit::Cost.exceeded(&describe(&times), format!("{cost:.3e}"), max));
     }
     Ok(())
 }
@@ -370,23 +374,11 @@ pub fn check_series_work(what: &str, k: u64, m: u64, factor: u64) -> Result<()> 
 /// # Errors
 /// [`Error::InvalidInput`] naming the estimate, the cost limit and how to raise it.
 pub fn check_univariate_work(what: &str, n: u64, power: u32, factor: u64) -> Result<()> {
-    let cost = (n as f64).powi(power as i32) * factor.max(1) as f64;
-    let max = current().max_cost;
-    if cost > max as f64 {
-        let times = if factor > 1 {
-            format!("{factor} · ")
-        } else {
-            String::new()
-        };
-        return Err(Limit::Cost.exceeded(
-            &format!(
-                "the estimated cost of {what} (degree n = {n}: {times}n^{power} coefficient operations)"
-            ),
-            format!("{cost:.3e}"),
-            max,
-        ));
-    }
-    Ok(())
+    check_cost((n as f64).powi(power as i32), factor, |times| {
+        format!(
+            "the estimated cost of {what} (degree n = {n}: {times}n^{power} coefficient operations)"
+        )
+    })
 }
 
 /// Reads all of `reader` as UTF-8 text, at most [`Limits::max_input_bytes`]; `name` names
