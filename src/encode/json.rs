@@ -83,8 +83,9 @@ impl Envelope {
     }
 
     /// Puts the envelope on a command's body: the four envelope keys and the body's own
-    /// keys in one object. A body key that is an envelope key is replaced by the envelope's value; a
-    /// body that is not an object becomes `{"result": body}`.
+    /// keys in one object. A body key that is an envelope key is replaced by the envelope's
+    /// value; a body that is not an object becomes `{"result": body}`; any JSON float left in
+    /// the body becomes its number string ([`floats_as_strings`]).
     pub fn wrap(&self, body: Value) -> Value {
         let body = floats_as_strings(body);
         let mut out = Map::new();
