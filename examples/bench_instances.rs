@@ -21,7 +21,8 @@ use hensel_lab::algorithms::sqf::{SqfOptions, approx_squarefree};
 use hensel_lab::domain::{
     ConvertExact, F64Field, MpfrField, NumericField, RationalField, ZeroTest,
 };
-use hensel_lab::matrix::charpoly::{charpoly_berkowitz, charpoly_modular};
+use hensel_lab::matrix::charpoly::{charpoly_berkowitz, charpoly_modular, charpoly_q};
+use hensel_lab::matrix::minors::charpoly_minors_q;
 use hensel_lab::matrix::parse_matrix;
 use hensel_lab::poly::{DensePoly, MultiPoly, QPoly, Series, parse_exact};
 use rug::{Integer, Rational};
@@ -357,6 +358,13 @@ fn t4(o: &Opts) {
             let terms: usize = p.coeffs().iter().map(|c| c.len()).sum();
             json!({"eval_mod": acc, "terms": terms})
         };
+        let (times, inner, cp) = time(o, || charpoly_q(&m).unwrap());
+        emit(name, "charpoly_q (dispatcher)", &times, inner, check(&cp));
+        // the expansion into minors alone (dense16: 16·2^15 extensions of large minors, not timed)
+        if name != "charpoly_dense16" {
+            let (times, inner, cp) = time(o, || charpoly_minors_q(&m, u64::MAX).unwrap().unwrap());
+            emit(name, "charpoly_minors_q", &times, inner, check(&cp));
+        }
         let (times, inner, cp) = time(o, || charpoly_modular(&m).unwrap());
         emit(name, "charpoly_modular", &times, inner, check(&cp));
         let (times, inner, cp) = time(o, || charpoly_berkowitz(&m).unwrap());

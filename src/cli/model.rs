@@ -4,7 +4,7 @@ use super::{AircraftArgs, FieldSpec, OutputArgs};
 use crate::encode::json::{self, Envelope};
 use crate::encode::number::float_full;
 use crate::error::Result;
-use crate::matrix::blocks::{FactoredCharpoly, charpoly_factored};
+use crate::matrix::blocks::{FactoredCharpoly, charpoly_factored_q};
 use crate::matrix::parse_matrix;
 use crate::model::control::STATE_NAMES;
 use crate::model::{Aircraft, CONSTANT_NAMES, ControlModel, build_model, model_charpoly};
@@ -190,7 +190,7 @@ pub fn charpoly_command(args: &CharpolyArgs) -> Result<(String, Value)> {
             },
             other => other,
         })?;
-        charpoly_factored(&m)?
+        charpoly_factored_q(&m)?
     } else {
         let a = args.aircraft.load()?;
         let m: ControlModel = build_model(&a, args.aircraft.constant_set(), args.symbolic)?;

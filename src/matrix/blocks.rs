@@ -9,7 +9,7 @@
 //! this finds the lateral and longitudinal blocks, so `C = Lat · Lon`.
 
 use super::Matrix;
-use super::charpoly::charpoly_berkowitz;
+use super::charpoly::{charpoly, charpoly_q};
 use crate::domain::{RationalField, Ring};
 use crate::error::Result;
 use crate::poly::{DensePoly, MultiPoly, MultiPolyRing, substitute_values};
@@ -148,11 +148,24 @@ pub struct BlockFactor<R: Ring> {
 }
 
 /// The characteristic polynomial as the exact product of the blocks' characteristic
-/// polynomials (Berkowitz on each block).
+/// polynomials ([`charpoly`] on each block: Berkowitz, or the expansion into minors for
+/// sparse blocks).
 ///
 /// # Errors
 /// When `a` is not square.
 pub fn charpoly_by_blocks<R: Ring>(a: &Matrix<R>) -> Result<(BlockStructure, Vec<BlockFactor<R>>)> {
+    charpoly_by_blocks_with(a, charpoly)
+}
+
+/// [`charpoly_by_blocks`] with the given method for each block's `det(x·I − A[B, B])` (for
+/// example [`charpoly_q`] for matrices over Q[t1..tk]).
+///
+/// # Errors
+/// When `a` is not square, and the method's errors.
+pub fn charpoly_by_blocks_with<R: Ring>(
+    a: &Matrix<R>,
+    block_charpoly: impl Fn(&Matrix<R>) -> Result<DensePoly<R>>,
+) -> Result<(BlockStructure, Vec<BlockFactor<R>>)> {
     if !a.is_square() {
         return Err(crate::Error::invalid(format!(
             "the characteristic polynomial needs a square matrix, not {}×{}",
@@ -167,7 +180,7 @@ pub fn charpoly_by_blocks<R: Ring>(a: &Matrix<R>) -> Result<(BlockStructure, Vec
         .map(|b| {
             Ok(BlockFactor {
                 indices: b.clone(),
-                charpoly: charpoly_berkowitz(&a.submatrix(b, b))?,
+                charpoly: block_charpoly(&a.submatrix(b, b))?,
             })
         })
         .collect::<Result<Vec<_>>>()?;
@@ -218,6 +231,31 @@ pub struct FactoredCharpoly<R: Ring> {
 /// When `a` is not square, its ring has no variables, or the exponents of the result would
 /// exceed the limit ([`super::charpoly::check_charpoly_exponents`]).
 pub fn charpoly_factored<R: Ring>(a: &Matrix<MultiPolyRing<R>>) -> Result<FactoredCharpoly<R>> {
+    factored_with(a, charpoly)
+}
+
+/// [`charpoly_factored`] for a matrix over Q[x, t1..tk], each block by [`charpoly_q`] (the
+/// integer expansion into minors for sparse blocks, the modular method for dense ones): what
+/// the command line's `charpoly --matrix` runs.
+///
+/// ```
+/// use hensel_lab::matrix::{blocks::{charpoly_factored, charpoly_factored_q}, parse_matrix};
+/// let m = parse_matrix("3 3\na, 1/2, 0\n0, 2, b\n1, 0, 3\n", Some("x")).unwrap();
+/// assert!(charpoly_factored_q(&m).unwrap().poly.eq_exact(&charpoly_factored(&m).unwrap().poly));
+/// ```
+///
+/// # Errors
+/// As [`charpoly_factored`].
+pub fn charpoly_factored_q(
+    a: &Matrix<MultiPolyRing<RationalField>>,
+) -> Result<FactoredCharpoly<RationalField>> {
+    factored_with(a, charpoly_q)
+}
+
+fn factored_with<R: Ring>(
+    a: &Matrix<MultiPolyRing<R>>,
+    block_charpoly: impl Fn(&Matrix<MultiPolyRing<R>>) -> Result<DensePoly<MultiPolyRing<R>>>,
+) -> Result<FactoredCharpoly<R>> {
     let ring = a.ring().clone();
     let Some(var) = ring.vars().names().first().cloned() else {
         return Err(crate::Error::invalid(
@@ -225,7 +263,7 @@ pub fn charpoly_factored<R: Ring>(a: &Matrix<MultiPolyRing<R>>) -> Result<Factor
         ));
     };
     super::charpoly::check_charpoly_exponents(a)?;
-    let (_, blocks) = charpoly_by_blocks(a)?;
+    let (_, blocks) = charpoly_by_blocks_with(a, block_charpoly)?;
     let mut product = ring.one();
     let mut factors = Vec::with_capacity(blocks.len());
     for (k, block) in blocks.into_iter().enumerate() {

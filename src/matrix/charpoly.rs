@@ -11,7 +11,12 @@
 //! * [`charpoly_modular`] — for matrices over Q[t1..tk]: evaluation at integer points,
 //!   Hessenberg modulo 62-bit primes, interpolation on a simplex grid, Chinese remaindering.
 //!
-//! [`charpoly`] dispatches to Berkowitz.
+//! * [`super::minors::charpoly_minors`] — sparse matrices: expansion into minors, whose cost
+//!   is counted from the non-zero pattern before any arithmetic.
+//!
+//! [`charpoly`] chooses between Berkowitz and the expansion into minors by their counts of
+//! ring multiplications; [`charpoly_q`], for matrices over Q[t1..tk], chooses between the
+//! integer expansion into minors and the modular method.
 
 use super::Matrix;
 pub use super::modular::charpoly_modular;
@@ -68,12 +73,78 @@ fn require_square<R: Ring>(a: &Matrix<R>) -> Result<usize> {
     Ok(a.rows())
 }
 
-/// `det(x·I − A)` by Berkowitz's algorithm (the default method).
+/// The ring multiplications of [`charpoly_berkowitz`] on an `n × n` matrix (its loops
+/// counted exactly: the products `R·M^j·C`, the powers `M^j·C` and the Toeplitz product), about
+/// `n⁴/4`.
+pub fn berkowitz_multiplications(n: usize) -> u64 {
+    (1..n as u64)
+        .map(|k| k * k + (k - 1) * k * k + (k + 1) * (k + 2) / 2 + (k + 1))
+        .sum()
+}
+
+/// `det(x·I − A)` by the cheaper of Berkowitz's algorithm and the expansion into minors
+/// ([`super::minors::charpoly_minors`]), compared by their counts of ring multiplications
+/// ([`berkowitz_multiplications`], [`super::minors::ExpansionPlan::ring_multiplications`]):
+/// sparse matrices (block-companion forms, the aircraft's blocks) expand into minors, dense
+/// ones go to Berkowitz. Both are division-free, so this works over any commutative ring.
+///
+/// ```
+/// use hensel_lab::matrix::{charpoly::{charpoly, charpoly_berkowitz}, parse_matrix};
+/// let m = parse_matrix("3 3\n0, 1, 0\n0, 0, 1\n-a, -b, -c\n", Some("x")).unwrap();
+/// assert_eq!(charpoly(&m).unwrap().coeffs().len(), 4);
+/// assert!(charpoly(&m).unwrap().eq_exact(&charpoly_berkowitz(&m).unwrap()));
+/// ```
 ///
 /// # Errors
-/// When `a` is not square.
+/// When `a` is not square; [`Error::Interrupted`] when a progress sink stops Berkowitz.
 pub fn charpoly<R: Ring>(a: &Matrix<R>) -> Result<DensePoly<R>> {
-    charpoly_berkowitz(a)
+    let n = require_square(a)?;
+    let r = a.ring();
+    let berkowitz = berkowitz_multiplications(n);
+    // an extension costs at least one ring multiplication
+    match super::minors::ExpansionPlan::new(n, |i, j| !r.is_zero(a.get(i, j)), berkowitz) {
+        Some(plan) if plan.ring_multiplications < berkowitz => super::minors::charpoly_minors(a),
+        _ => charpoly_berkowitz(a),
+    }
+}
+
+/// The integer expansion into minors may spend `points · n³ / MINORS_BUDGET_DIVISOR` products
+/// of terms, where `points` is the number of evaluation points of the modular method, before
+/// [`charpoly_q`] gives the case to the modular method. Measured on `data/bench/t4` (release
+/// build): one term product costs about 27 ns, and the modular method about 0.6–0.7 term
+/// products per point and per `n³` (3 ms for the 220 points of the dense 9×9, 60 ms for the
+/// 969 of the dense 16×16), so the budget is about a fortieth of the modular method's time:
+/// what a dense matrix loses by trying the expansion first. The sparse 9×9 needs 2,189 term
+/// products against a budget of 2,505.
+pub const MINORS_BUDGET_DIVISOR: u64 = 64;
+
+/// `det(x·I − A)` for a matrix over Q[t1..tk]: the integer expansion into minors
+/// ([`super::minors::charpoly_minors_q`]) when the matrix is sparse enough, else the modular
+/// method ([`charpoly_modular`]). The expansion runs with a budget of term products
+/// ([`MINORS_BUDGET_DIVISOR`]) and gives up to the modular method once it is spent, so a
+/// dense matrix costs at most that budget more than the modular method alone.
+///
+/// ```
+/// use hensel_lab::matrix::{charpoly::{charpoly_q, charpoly_berkowitz}, parse_matrix};
+/// let m = parse_matrix("3 3\n0, 1, 0\n0, 0, 1\n-a/2, -b, -c^2\n", Some("x")).unwrap();
+/// assert!(charpoly_q(&m).unwrap().eq_exact(&charpoly_berkowitz(&m).unwrap()));
+/// ```
+///
+/// # Errors
+/// When `a` is not square, or the exponents of the result would exceed
+/// [`crate::poly::MAX_MONOMIAL_EXPONENT`] ([`check_charpoly_exponents`]).
+pub fn charpoly_q(
+    a: &Matrix<MultiPolyRing<RationalField>>,
+) -> Result<DensePoly<MultiPolyRing<RationalField>>> {
+    let n = require_square(a)?;
+    check_charpoly_exponents(a)?;
+    let n3 = (n as u64).saturating_pow(3);
+    let images = super::modular::evaluation_points(a);
+    let budget = images.saturating_mul(n3) / MINORS_BUDGET_DIVISOR;
+    match super::minors::charpoly_minors_q(a, budget)? {
+        Some(p) => Ok(p),
+        None => charpoly_modular(a),
+    }
 }
 
 /// `det(x·I − A)`, monic of degree n, by Berkowitz's division-free algorithm.

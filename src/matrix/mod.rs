@@ -9,6 +9,7 @@
 
 pub mod blocks;
 pub mod charpoly;
+pub mod minors;
 pub(crate) mod modular;
 mod parse;
 

@@ -213,6 +213,37 @@ fn interpolate(f: &Zp, s: &Simplex, vals: &mut [u64], inv_small: &[u64]) {
 // the driver
 // ------------------------------------------------------------------------------------------
 
+/// The number of evaluation points [`charpoly_modular`] uses for `a` (the simplex grid of
+/// total degree `n · max deg a_ij` in the variables that occur), each one Hessenberg
+/// reduction per prime: the size of the modular method, for cost comparisons. Saturates at
+/// `u64::MAX`.
+pub(crate) fn evaluation_points(a: &Matrix<MultiPolyRing<RationalField>>) -> u64 {
+    let nv = a.ring().vars().len();
+    let k = (0..nv)
+        .filter(|&v| {
+            a.entries()
+                .iter()
+                .any(|e| e.degree_in(v).is_some_and(|d| d > 0))
+        })
+        .count() as u64;
+    let e_deg = a
+        .entries()
+        .iter()
+        .filter_map(|e| e.total_degree())
+        .max()
+        .unwrap_or(0);
+    let deg = a.rows() as u64 * e_deg;
+    // C(deg + k, k), one factor at a time (each partial product is a binomial coefficient)
+    let mut c: u128 = 1;
+    for i in 1..=k as u128 {
+        c = c * (deg as u128 + i) / i;
+        if c > u64::MAX as u128 {
+            return u64::MAX;
+        }
+    }
+    c as u64
+}
+
 /// `det(x·I − A)` for a matrix over Q[t1..tk] (the same result as
 /// [`charpoly_berkowitz`](super::charpoly::charpoly_berkowitz)), by evaluation at integer
 /// points, characteristic polynomials of word-size matrices modulo 62-bit primes,

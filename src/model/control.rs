@@ -10,7 +10,10 @@ use super::constants::{DerivedConstants, derive_constants};
 use crate::domain::{RationalField, Ring};
 use crate::error::{Error, Result};
 use crate::matrix::Matrix;
-use crate::matrix::blocks::{BlockStructure, FactoredCharpoly, NamedFactor, charpoly_by_blocks};
+use crate::matrix::blocks::{
+    BlockStructure, FactoredCharpoly, NamedFactor, charpoly_by_blocks_with,
+};
+use crate::matrix::charpoly::charpoly_q;
 use crate::poly::{MultiPoly, MultiPolyRing, ParseOptions, Vars, parse_with};
 use rug::Rational;
 
@@ -273,13 +276,13 @@ pub fn build_model(aircraft: &Aircraft, set: ConstantSet, symbolic: bool) -> Res
     })
 }
 
-/// `C(X) = det(X·I − A)/X` with its block factorisation (Berkowitz on each block).
+/// `C(X) = det(X·I − A)/X` with its block factorisation ([`charpoly_q`] on each block).
 ///
 /// # Errors
 /// [`Error::NotDivisible`] if `det(X·I − A)` has no factor X (impossible for this model's
 /// structure, but a user's file could break it only by changing that structure).
 pub fn model_charpoly(model: &ControlModel) -> Result<ModelCharpoly> {
-    let (structure, blocks) = charpoly_by_blocks(&model.a)?;
+    let (structure, blocks) = charpoly_by_blocks_with(&model.a, charpoly_q)?;
     let x = MultiPoly::var(RationalField, model.a.ring().vars().clone(), CHAR_VAR)?;
     let mut factors = Vec::with_capacity(blocks.len());
     let mut removed = false;
