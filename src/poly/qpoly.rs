@@ -236,23 +236,40 @@ impl QPoly {
     /// # Algorithm
     /// The numerators are multiplied as integer polynomials by Kronecker substitution
     /// ([`mul_kronecker_z`]: one GMP multiplication, Toom–Cook or FFT by size; the schoolbook
-    /// product below [`KRONECKER_MIN_LEN`] coefficients), the denominators as integers; then
-    /// one content GCD chain makes the result canonical. Cost: one multiplication of integers
-    /// of `(len a + len b)·(bits of the coefficients)` bits.
+    /// product below [`KRONECKER_MIN_LEN`] coefficients), the denominators as integers.
+    /// Cancellation happens before the product, on the operands (as FLINT's `fmpq_poly_mul`):
+    /// with `g₁ = gcd(content(a), den b)` and `g₂ = gcd(content(b), den a)`, the product
+    /// `(a/g₁)·(b/g₂) / ((den a/g₂)·(den b/g₁))` is already canonical — both operands are, and
+    /// `x/gcd(x, y)` and `y/gcd(x, y)` are coprime — so no GCD runs over the longer
+    /// coefficients of the product. Cost: one multiplication of integers of
+    /// `(len a + len b)·(bits of the coefficients)` bits.
     pub fn mul(&self, other: &Self) -> Self {
         if self.is_zero() || other.is_zero() {
             return QPoly::zero();
         }
-        let num = if self.num.len().min(other.num.len()) >= KRONECKER_MIN_LEN {
-            mul_kronecker_z(&self.num, &other.num)
+        let g1 = content_gcd(&self.num, &other.den);
+        let g2 = content_gcd(&other.num, &self.den);
+        let reduced = |p: &[Integer], g: &Integer| -> Option<Vec<Integer>> {
+            (*g != 1).then(|| {
+                p.iter()
+                    .map(|c| Integer::from(c.div_exact_ref(g)))
+                    .collect()
+            })
+        };
+        let (ra, rb) = (reduced(&self.num, &g1), reduced(&other.num, &g2));
+        let (a, b) = (
+            ra.as_deref().unwrap_or(&self.num),
+            rb.as_deref().unwrap_or(&other.num),
+        );
+        let num = if a.len().min(b.len()) >= KRONECKER_MIN_LEN {
+            mul_kronecker_z(a, b)
         } else {
-            schoolbook_z(&self.num, &other.num)
+            schoolbook_z(a, b)
         };
-        let mut p = QPoly {
-            num,
-            den: Integer::from(&self.den * &other.den),
-        };
-        p.canonicalise();
+        let den = Integer::from(self.den.div_exact_ref(&g2))
+            * Integer::from(other.den.div_exact_ref(&g1));
+        let mut p = QPoly { num, den };
+        p.strip();
         p
     }
 
@@ -367,4 +384,18 @@ impl From<&DensePoly<RationalField>> for QPoly {
     fn from(p: &DensePoly<RationalField>) -> Self {
         QPoly::from_dense(p)
     }
+}
+
+/// `gcd(content(p), d)`, stopping as soon as it is 1 (for `d = 1` at once).
+fn content_gcd(p: &[Integer], d: &Integer) -> Integer {
+    let mut g = d.clone();
+    for c in p {
+        if g == 1 {
+            break;
+        }
+        if *c != 0 {
+            g.gcd_mut(c);
+        }
+    }
+    g
 }
