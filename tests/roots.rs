@@ -1154,3 +1154,45 @@ fn f64_complex_cluster_says_which_precision_isolates_it() {
     assert_eq!(at.roots.len(), 4, "{at:#?}");
     assert!(at.roots.iter().all(|r| r.kind == RootKind::Isolated));
 }
+
+/// The MPFR stage sweeps in parallel from `PARALLEL_REFINE_MIN_WORK` = 16384 (active roots ×
+/// degree × limbs) on; its result must not depend on the number of threads, and must still be
+/// right: Wilkinson 100 (its first MPFR stage: 100 roots × 100 × ≥ 2 limbs) against its known
+/// roots, and x^128 − 2 (complex roots 2^(1/128)·e^(2πik/128), every one iterated off the real
+/// line) against |z|^128 = 2.
+#[test]
+fn parallel_refinement_is_independent_of_the_thread_count() {
+    let pool = |t: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(t)
+            .build()
+            .unwrap()
+    };
+    let (w, known) = wilkinson(100);
+    let mut xn = vec![Rational::new(); 129];
+    xn[0] = Rational::from(-2);
+    xn[128] = Rational::from(1);
+    let circle = DensePoly::new(RationalField, xn);
+    for (p, check) in [(&w, true), (&circle, false)] {
+        let one = pool(1).install(|| roots_exact(p, 30).unwrap());
+        let two = pool(2).install(|| roots_exact(p, 30).unwrap());
+        assert_eq!(one.roots.len(), two.roots.len());
+        for (a, b) in one.roots.iter().zip(&two.roots) {
+            assert_eq!(
+                (&a.re, &a.im, a.multiplicity),
+                (&b.re, &b.im, b.multiplicity)
+            );
+            assert_eq!(a.radius, b.radius);
+        }
+        assert!(two.all_certified() && two.digits() >= 30.0);
+        if check {
+            check_against_known(&two, &known, true);
+        } else {
+            for r in &two.roots {
+                let z = rug::Complex::with_val(256, (&r.re, &r.im));
+                let m = rug::ops::Pow::pow(Float::with_val(256, z.abs_ref()), 128u32) - 2u32;
+                assert!(m.to_f64().abs() < 1e-27, "|z|^128 − 2 = {m}");
+            }
+        }
+    }
+}

@@ -4,6 +4,7 @@
 //! temporaries allocated once per stage (no allocation in the inner loops).
 
 use super::*;
+use rug::ops::NegAssign;
 
 /// The coefficients of the exact polynomial rounded once (correctly, per part) to `prec` bits.
 pub(super) struct MpPoly {
@@ -132,6 +133,175 @@ pub(super) struct Moving<'a> {
     pub(super) real_line: &'a [bool],
 }
 
+/// Below this much work per sweep — (active roots) × (degree) × (limbs of the precision),
+/// about the limb operations of their Horner evaluations — or with a single active root,
+/// [`refine_active`] sweeps in place (Gauss–Seidel: each correction sees the roots already
+/// moved in the sweep); from it on, it computes every correction of a sweep from the same
+/// iterate (Jacobi) on rayon's threads and applies them afterwards. The choice depends only on
+/// the problem, so the result does not depend on the number of threads. Measured (release,
+/// 2 cores) in docs/benchmarks.md, "Parallel speedup".
+pub(super) const PARALLEL_REFINE_MIN_WORK: usize = 16384;
+
+/// The MPFR temporaries of one root's correction.
+struct Scratch {
+    w: Work,
+    nr: Float,
+    ni: Float,
+    sr: Float,
+    si: Float,
+    t1: Float,
+    t2: Float,
+    t3: Float,
+    wr: Float,
+    wi: Float,
+}
+
+impl Scratch {
+    fn new(prec: u32) -> Scratch {
+        let f = || Float::new(prec);
+        Scratch {
+            w: Work::new(prec),
+            nr: f(),
+            ni: f(),
+            sr: f(),
+            si: f(),
+            t1: f(),
+            t2: f(),
+            t3: f(),
+            wr: f(),
+            wi: f(),
+        }
+    }
+}
+
+/// The stopping levels of the MPFR stage (see [`refine_active`]).
+struct Levels {
+    residual: f64,
+    u_log: i64,
+    near: f64,
+}
+
+/// The Aberth (or, on the real line, Newton) correction of root `i` from the iterate `z`
+/// (`x` its extended-float copies) into `s.nr + i·s.ni`; `None` when the root stops here (its
+/// residual is at the rounding level, or `p'` vanishes or overflows). The flag says whether
+/// the root is iterated on the real line.
+fn correction(
+    poly: &MpPoly,
+    xpoly: &XPoly,
+    z: &[Complex],
+    x: &[XComplex],
+    i: usize,
+    proved_real: bool,
+    lv: &Levels,
+    s: &mut Scratch,
+) -> Option<bool> {
+    let n = poly.degree();
+    let (zr, zi) = (z[i].real(), z[i].imag());
+    poly.eval(zr, zi, &mut s.w, true);
+    let w = &s.w;
+    // residual at the rounding level?
+    let sum = xpoly.abs_sum(x[i]).abs_parts();
+    let pv = abs_parts_of(&w.br, &w.bi);
+    if pv.0 == 0.0 || le_scaled(pv, lv.residual, (sum.0, sum.1 + lv.u_log)) {
+        return None;
+    }
+    // N = p/p' = p·conj(p')/|p'|²
+    s.t1.assign(w.dr.mul_add_mul_ref(&w.dr, &w.di, &w.di));
+    if s.t1.is_zero() || !s.t1.is_finite() {
+        return None;
+    }
+    s.nr.assign(w.br.mul_add_mul_ref(&w.dr, &w.bi, &w.di));
+    s.ni.assign(w.bi.mul_sub_mul_ref(&w.dr, &w.br, &w.di));
+    s.nr /= &s.t1;
+    s.ni /= &s.t1;
+    let real_line = proved_real && poly.real && zi.is_zero();
+    if real_line {
+        s.ni.assign(0);
+        return Some(true);
+    }
+    // S = Σ 1/(z_i − z_j): far terms in extended floats, near ones in MPFR
+    let xi = x[i];
+    let mut sx = XComplex::ZERO;
+    s.sr.assign(0);
+    s.si.assign(0);
+    let scale = xi.abs_parts();
+    for j in 0..n {
+        if j == i {
+            continue;
+        }
+        let d = xi.sub(x[j]);
+        if !d.is_zero() && !le_scaled(d.abs_parts(), lv.near, scale) {
+            if let Some(inv) = d.inv() {
+                sx = sx.add(inv);
+            }
+            continue;
+        }
+        let (ar, ai) = (z[i].real(), z[i].imag());
+        let (br, bi) = (z[j].real(), z[j].imag());
+        s.t1.assign(ar - br);
+        s.t2.assign(ai - bi);
+        s.t3.assign(s.t1.mul_add_mul_ref(&s.t1, &s.t2, &s.t2));
+        if s.t3.is_zero() {
+            continue;
+        }
+        s.t1 /= &s.t3;
+        s.t2 /= &s.t3;
+        s.sr += &s.t1;
+        s.si -= &s.t2;
+    }
+    // add the extended-float part
+    let c = sx.to_complex(poly.prec);
+    s.sr += c.real();
+    s.si += c.imag();
+    // den = 1 − N·S; w = N/den
+    s.t1.assign(s.nr.mul_sub_mul_ref(&s.sr, &s.ni, &s.si));
+    s.t2.assign(s.nr.mul_add_mul_ref(&s.si, &s.ni, &s.sr));
+    s.t1 -= 1;
+    s.t1.neg_assign();
+    s.t2.neg_assign();
+    s.t3.assign(s.t1.mul_add_mul_ref(&s.t1, &s.t2, &s.t2));
+    if !s.t3.is_zero() && s.t3.is_finite() {
+        // w = N·conj(den)/|den|²
+        s.wr.assign(s.nr.mul_add_mul_ref(&s.t1, &s.ni, &s.t2));
+        s.wi.assign(s.ni.mul_sub_mul_ref(&s.t1, &s.nr, &s.t2));
+        s.wr /= &s.t3;
+        s.wi /= &s.t3;
+        std::mem::swap(&mut s.nr, &mut s.wr);
+        std::mem::swap(&mut s.ni, &mut s.wi);
+    }
+    Some(false)
+}
+
+/// Moves root `z` (extended-float copy `x`) by `−(nr + i·ni)`; true when it stops here (the
+/// step overflowed and was not taken, or it is below `4u|z|`).
+fn apply_step(
+    z: &mut Complex,
+    x: &mut XComplex,
+    nr: &Float,
+    ni: &Float,
+    real_line: bool,
+    u_log: i64,
+    prev: &mut Complex,
+) -> bool {
+    prev.assign(&*z);
+    {
+        let (re, im) = z.as_mut_real_imag();
+        *re -= nr;
+        if !real_line {
+            *im -= ni;
+        }
+    }
+    if !z.real().is_finite() || !z.imag().is_finite() {
+        // a step that overflows is never taken
+        z.assign(&*prev);
+        return true;
+    }
+    *x = XComplex::from_parts(z.real(), z.imag());
+    let step = abs_parts_of(nr, ni);
+    let size = x.abs_parts();
+    le_scaled(step, 4.0, (size.0, size.1 + u_log))
+}
+
 /// Iterates the `active` roots at the precision of `poly` (`z` must be at that precision
 /// for them): Aberth–Ehrlich with the others fixed, or Newton on the real line for a root of
 /// a real polynomial that is proved real and isolated. Returns the sweeps performed.
@@ -141,127 +311,85 @@ pub(super) struct Moving<'a> {
 /// correction as `N·Σ`, so it is summed in extended floats from the copies `x_j`, except for
 /// the near neighbours (`|x_i − x_j| < 2^-40 |x_i|`), whose terms are computed in MPFR; the
 /// fixed points are still exactly the roots of `p`. A root stops when its residual is at the
-/// rounding level `4(n+1)u·Σ|a_k||z|^k` or its correction is below `4u|z_i|`.
+/// rounding level `4(n+1)u·Σ|a_k||z|^k` or its correction is below `4u|z_i|`. Sweeps are in
+/// place below [`PARALLEL_REFINE_MIN_WORK`] and parallel (Jacobi) from it on.
 pub(super) fn refine_active(
     poly: &MpPoly,
     xpoly: &XPoly,
     m: Moving<'_>,
     max_iterations: usize,
 ) -> Result<usize> {
+    use rayon::prelude::*;
     let prec = poly.prec;
     let n = poly.degree();
-    let mut w = Work::new(prec);
-    let (mut nr, mut ni) = (Float::new(prec), Float::new(prec));
-    let (mut sr, mut si) = (Float::new(prec), Float::new(prec));
-    let (mut t1, mut t2, mut t3) = (Float::new(prec), Float::new(prec), Float::new(prec));
-    let (mut wr, mut wi) = (Float::new(prec), Float::new(prec));
+    let lv = Levels {
+        residual: 4.0 * (n as f64 + 1.0),
+        u_log: -(i64::from(prec)),
+        near: 2f64.powi(-40),
+    };
+    let limbs = (prec as usize).div_ceil(64);
+    let parallel = m.active.len() >= 2
+        && m.active.len().saturating_mul(n).saturating_mul(limbs) >= PARALLEL_REFINE_MIN_WORK;
     let mut frozen = vec![false; m.active.len()];
-    let level = 4.0 * (n as f64 + 1.0);
-    let u_log = -(i64::from(prec));
-    let near = 2f64.powi(-40);
+    let mut scratch = Scratch::new(prec);
     let mut prev = Complex::new(prec);
     let mut sweeps = 0;
     while sweeps < max_iterations && frozen.iter().any(|f| !f) {
         crate::progress::report("Aberth sweep (MPFR)", sweeps as u64, max_iterations as u64)?;
         sweeps += 1;
+        if parallel {
+            let (z, x): (&[Complex], &[XComplex]) = (m.z, m.x);
+            let steps: Vec<Option<(Float, Float, bool)>> = (0..m.active.len())
+                .into_par_iter()
+                .map_init(
+                    || Scratch::new(prec),
+                    |s, slot| {
+                        if frozen[slot] {
+                            return None;
+                        }
+                        let i = m.active[slot];
+                        correction(poly, xpoly, z, x, i, m.real_line[i], &lv, s)
+                            .map(|real_line| (s.nr.clone(), s.ni.clone(), real_line))
+                    },
+                )
+                .collect();
+            for (slot, step) in steps.into_iter().enumerate() {
+                if frozen[slot] {
+                    continue;
+                }
+                let i = m.active[slot];
+                frozen[slot] = match step {
+                    None => true,
+                    Some((nr, ni, real_line)) => apply_step(
+                        &mut m.z[i],
+                        &mut m.x[i],
+                        &nr,
+                        &ni,
+                        real_line,
+                        lv.u_log,
+                        &mut prev,
+                    ),
+                };
+            }
+            continue;
+        }
         for (slot, &i) in m.active.iter().enumerate() {
             if frozen[slot] {
                 continue;
             }
-            let (zr, zi) = (m.z[i].real(), m.z[i].imag());
-            poly.eval(zr, zi, &mut w, true);
-            // residual at the rounding level?
-            let s = xpoly.abs_sum(m.x[i]).abs_parts();
-            let pv = abs_parts_of(&w.br, &w.bi);
-            if pv.0 == 0.0 || le_scaled(pv, level, (s.0, s.1 + u_log)) {
-                frozen[slot] = true;
-                continue;
-            }
-            // N = p/p' = p·conj(p')/|p'|²
-            t1.assign(w.dr.mul_add_mul_ref(&w.dr, &w.di, &w.di));
-            if t1.is_zero() || !t1.is_finite() {
-                frozen[slot] = true;
-                continue;
-            }
-            nr.assign(w.br.mul_add_mul_ref(&w.dr, &w.bi, &w.di));
-            ni.assign(w.bi.mul_sub_mul_ref(&w.dr, &w.br, &w.di));
-            nr /= &t1;
-            ni /= &t1;
-            let real_line = m.real_line[i] && poly.real && zi.is_zero();
-            if !real_line {
-                // S = Σ 1/(z_i − z_j): far terms in extended floats, near ones in MPFR
-                let xi = m.x[i];
-                let mut sx = XComplex::ZERO;
-                sr.assign(0);
-                si.assign(0);
-                let scale = xi.abs_parts();
-                for j in 0..n {
-                    if j == i {
-                        continue;
-                    }
-                    let d = xi.sub(m.x[j]);
-                    if !d.is_zero() && !le_scaled(d.abs_parts(), near, scale) {
-                        if let Some(inv) = d.inv() {
-                            sx = sx.add(inv);
-                        }
-                        continue;
-                    }
-                    let (ar, ai) = (m.z[i].real(), m.z[i].imag());
-                    let (br, bi) = (m.z[j].real(), m.z[j].imag());
-                    t1.assign(ar - br);
-                    t2.assign(ai - bi);
-                    t3.assign(t1.mul_add_mul_ref(&t1, &t2, &t2));
-                    if t3.is_zero() {
-                        continue;
-                    }
-                    t1 /= &t3;
-                    t2 /= &t3;
-                    sr += &t1;
-                    si -= &t2;
-                }
-                // add the extended-float part
-                let c = sx.to_complex(prec);
-                sr += c.real();
-                si += c.imag();
-                // den = 1 − N·S; w = N/den
-                t1.assign(nr.mul_sub_mul_ref(&sr, &ni, &si));
-                t2.assign(nr.mul_add_mul_ref(&si, &ni, &sr));
-                t1 -= 1;
-                t1 = -t1;
-                t2 = -t2;
-                t3.assign(t1.mul_add_mul_ref(&t1, &t2, &t2));
-                if !t3.is_zero() && t3.is_finite() {
-                    // w = N·conj(den)/|den|²
-                    wr.assign(nr.mul_add_mul_ref(&t1, &ni, &t2));
-                    wi.assign(ni.mul_sub_mul_ref(&t1, &nr, &t2));
-                    wr /= &t3;
-                    wi /= &t3;
-                    std::mem::swap(&mut nr, &mut wr);
-                    std::mem::swap(&mut ni, &mut wi);
-                }
-            } else {
-                ni.assign(0);
-            }
-            prev.assign(&m.z[i]);
-            {
-                let (re, im) = m.z[i].as_mut_real_imag();
-                *re -= &nr;
-                if !real_line {
-                    *im -= &ni;
-                }
-            }
-            if !m.z[i].real().is_finite() || !m.z[i].imag().is_finite() {
-                // a step that overflows is never taken
-                m.z[i].assign(&prev);
-                frozen[slot] = true;
-                continue;
-            }
-            m.x[i] = XComplex::from_parts(m.z[i].real(), m.z[i].imag());
-            let step = abs_parts_of(&nr, &ni);
-            let size = m.x[i].abs_parts();
-            if le_scaled(step, 4.0, (size.0, size.1 + u_log)) {
-                frozen[slot] = true;
-            }
+            frozen[slot] =
+                match correction(poly, xpoly, m.z, m.x, i, m.real_line[i], &lv, &mut scratch) {
+                    None => true,
+                    Some(real_line) => apply_step(
+                        &mut m.z[i],
+                        &mut m.x[i],
+                        &scratch.nr,
+                        &scratch.ni,
+                        real_line,
+                        lv.u_log,
+                        &mut prev,
+                    ),
+                };
         }
     }
     Ok(sweeps)
