@@ -174,8 +174,10 @@ impl Scratch {
     }
 }
 
-/// The stopping levels of the MPFR stage (see [`refine_active`]).
-struct Levels {
+/// The polynomial of an MPFR stage and its stopping levels (see [`refine_active`]).
+struct Levels<'a> {
+    poly: &'a MpPoly,
+    xpoly: &'a XPoly,
     residual: f64,
     u_log: i64,
     near: f64,
@@ -186,15 +188,14 @@ struct Levels {
 /// residual is at the rounding level, or `p'` vanishes or overflows). The flag says whether
 /// the root is iterated on the real line.
 fn correction(
-    poly: &MpPoly,
-    xpoly: &XPoly,
     z: &[Complex],
     x: &[XComplex],
     i: usize,
     proved_real: bool,
-    lv: &Levels,
+    lv: &Levels<'_>,
     s: &mut Scratch,
 ) -> Option<bool> {
+    let (poly, xpoly) = (lv.poly, lv.xpoly);
     let n = poly.degree();
     let (zr, zi) = (z[i].real(), z[i].imag());
     poly.eval(zr, zi, &mut s.w, true);
@@ -323,6 +324,8 @@ pub(super) fn refine_active(
     let prec = poly.prec;
     let n = poly.degree();
     let lv = Levels {
+        poly,
+        xpoly,
         residual: 4.0 * (n as f64 + 1.0),
         u_log: -(i64::from(prec)),
         near: 2f64.powi(-40),
@@ -348,7 +351,7 @@ pub(super) fn refine_active(
                             return None;
                         }
                         let i = m.active[slot];
-                        correction(poly, xpoly, z, x, i, m.real_line[i], &lv, s)
+                        correction(z, x, i, m.real_line[i], &lv, s)
                             .map(|real_line| (s.nr.clone(), s.ni.clone(), real_line))
                     },
                 )
@@ -377,19 +380,18 @@ pub(super) fn refine_active(
             if frozen[slot] {
                 continue;
             }
-            frozen[slot] =
-                match correction(poly, xpoly, m.z, m.x, i, m.real_line[i], &lv, &mut scratch) {
-                    None => true,
-                    Some(real_line) => apply_step(
-                        &mut m.z[i],
-                        &mut m.x[i],
-                        &scratch.nr,
-                        &scratch.ni,
-                        real_line,
-                        lv.u_log,
-                        &mut prev,
-                    ),
-                };
+            frozen[slot] = match correction(m.z, m.x, i, m.real_line[i], &lv, &mut scratch) {
+                None => true,
+                Some(real_line) => apply_step(
+                    &mut m.z[i],
+                    &mut m.x[i],
+                    &scratch.nr,
+                    &scratch.ni,
+                    real_line,
+                    lv.u_log,
+                    &mut prev,
+                ),
+            };
         }
     }
     Ok(sweeps)
