@@ -12,11 +12,12 @@ use hensel_lab::domain::{
     FieldSpec, MpfrField, RationalField, ZeroTest,
 };
 use hensel_lab::limits::{Limit, check};
-use hensel_lab::matrix::blocks::{FactoredCharpoly, charpoly_factored};
+use hensel_lab::matrix::blocks::{FactoredCharpoly, charpoly_factored, charpoly_factored_q};
 use hensel_lab::matrix::charpoly::{
-    charpoly_berkowitz, charpoly_hessenberg, charpoly_interpolation, charpoly_modular,
-    check_charpoly_exponents,
+    charpoly, charpoly_berkowitz, charpoly_hessenberg, charpoly_interpolation, charpoly_modular,
+    charpoly_q, check_charpoly_exponents,
 };
+use hensel_lab::matrix::minors::{charpoly_minors, charpoly_minors_q};
 use hensel_lab::matrix::{Matrix as EngineMatrix, parse_matrix};
 use hensel_lab::poly::{MultiPoly, MultiPolyRing, Vars};
 use pyo3::exceptions::{PyIndexError, PyTypeError};
@@ -103,6 +104,10 @@ pub enum Method {
     Modular,
     /// Evaluation and interpolation over Q (exact matrices, field "q").
     Interpolation,
+    /// Expansion into minors (sparse matrices; any field).
+    Minors,
+    /// The engine's choice by cost: Berkowitz or minors, and over Q minors or modular.
+    Auto,
 }
 
 impl Method {
@@ -114,8 +119,11 @@ impl Method {
             "hessenberg" => Ok(Method::Hessenberg),
             "modular" => Ok(Method::Modular),
             "interpolation" => Ok(Method::Interpolation),
+            "minors" => Ok(Method::Minors),
+            "auto" => Ok(Method::Auto),
             other => Err(invalid(format!(
-                "method='{other}' (expected berkowitz, blocks, hessenberg, modular or interpolation)"
+                "method='{other}' (expected berkowitz, blocks, hessenberg, modular, \
+                 interpolation, minors or auto)"
             ))),
         }
     }
@@ -163,6 +171,14 @@ pub fn charpoly_of<F: MatrixField>(
             MultiPoly::from_univariate(0, &charpoly_berkowitz(&m)?)
         }
         Method::Blocks => Ok(charpoly_factored(&m)?.poly),
+        Method::Minors => {
+            check_charpoly_exponents(&m)?;
+            MultiPoly::from_univariate(0, &charpoly_minors(&m)?)
+        }
+        Method::Auto => {
+            check_charpoly_exponents(&m)?;
+            MultiPoly::from_univariate(0, &charpoly(&m)?)
+        }
         Method::Hessenberg => {
             if let Some(e) = m.entries().iter().find(|e| !e.is_constant()) {
                 return Err(Error::invalid(format!(
@@ -208,6 +224,17 @@ pub fn charpoly_exact(
             check_charpoly_exponents(&m)?;
             charpoly_interpolation(&m, var)
         }
+        Method::Blocks => Ok(charpoly_factored_q(&with_char_var(m, var)?)?.poly),
+        Method::Minors => {
+            let m = with_char_var(m, var)?;
+            check_charpoly_exponents(&m)?;
+            match charpoly_minors_q(&m, u64::MAX)? {
+                Some(p) => MultiPoly::from_univariate(0, &p),
+                // monomials that do not pack into 64 bits: the generic expansion
+                None => MultiPoly::from_univariate(0, &charpoly_minors(&m)?),
+            }
+        }
+        Method::Auto => MultiPoly::from_univariate(0, &charpoly_q(&with_char_var(m, var)?)?),
         other => charpoly_of(m, var, other),
     }
 }

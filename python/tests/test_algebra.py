@@ -37,7 +37,7 @@ def sympy_coeffs(expr):
 
 # ---- charpoly ----------------------------------------------------------------------------
 
-@pytest.mark.parametrize("method", ["berkowitz", "hessenberg", "modular", "interpolation", "blocks"])
+@pytest.mark.parametrize("method", ["berkowitz", "hessenberg", "modular", "interpolation", "blocks", "minors", "auto"])
 def test_charpoly_matches_sympy_and_flint(method):
     rng = random.Random(15)
     for n in (1, 3, 5):
@@ -67,7 +67,7 @@ def test_charpoly_of_a_parametric_matrix_against_sympy():
     a, b = sympy.symbols("a b")
     sm = sympy.Matrix([[a, sympy.Rational(1, 2), 0], [b - 1, 3 * a + b, 1], [2, 0, a * b]])
     expected = sympy.expand(sm.charpoly(X).as_expr())
-    for method in ("berkowitz", "modular", "interpolation", "blocks"):
+    for method in ("berkowitz", "modular", "interpolation", "blocks", "minors", "auto"):
         got = sympy.sympify(str(m.charpoly(method=method)).replace("^", "**"))
         assert sympy.expand(got - expected) == 0, method
 
@@ -347,7 +347,7 @@ def test_f64_charpoly_against_numpy():
     a = rng.standard_normal((6, 6))
     expected = np.poly(a)  # characteristic polynomial, highest degree first
     m = hl.Matrix(a.tolist(), field="f64")
-    for method in ("berkowitz", "hessenberg"):
+    for method in ("berkowitz", "hessenberg", "minors", "auto"):
         p = m.charpoly(method=method)
         got = [dict(p.terms()).get((6 - k,), 0.0) for k in range(7)]
         assert np.allclose(got, expected, rtol=1e-9, atol=1e-9), method
