@@ -62,7 +62,8 @@ pub fn check_charpoly_exponents<R: Ring>(a: &Matrix<MultiPolyRing<R>>) -> Result
     Ok(())
 }
 
-fn require_square<R: Ring>(a: &Matrix<R>) -> Result<usize> {
+/// The dimension of a square matrix; an error naming both dimensions otherwise.
+pub(super) fn require_square<R: Ring>(a: &Matrix<R>) -> Result<usize> {
     if !a.is_square() {
         return Err(Error::invalid(format!(
             "the characteristic polynomial needs a square matrix, not {}×{}",

@@ -17,6 +17,7 @@
 //!   of [`super::charpoly::charpoly_q`].
 
 use super::Matrix;
+use super::charpoly::require_square;
 use crate::domain::{RationalField, Ring};
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, MultiPolyRing};
@@ -71,20 +72,14 @@ impl ExpansionPlan {
         if n > MINORS_MAX_DIMENSION {
             return None;
         }
-        let rows: Vec<u64> = (0..n)
-            .map(|i| {
-                (0..n)
-                    .filter(|&j| i == j || nonzero(i, j))
-                    .fold(0, |m, j| m | 1 << j)
-            })
-            .collect();
-        let cols: Vec<u64> = (0..n)
-            .map(|j| {
-                (0..n)
-                    .filter(|&i| i == j || nonzero(i, j))
-                    .fold(0, |m, i| m | 1 << i)
-            })
-            .collect();
+        // bitmask of the non-zero entries of x·I − A along row i (or, transposed, column i)
+        let line = |i: usize, entry: &dyn Fn(usize) -> bool| -> u64 {
+            (0..n)
+                .filter(|&k| k == i || entry(k))
+                .fold(0, |m, k| m | 1 << k)
+        };
+        let rows: Vec<u64> = (0..n).map(|i| line(i, &|j| nonzero(i, j))).collect();
+        let cols: Vec<u64> = (0..n).map(|j| line(j, &|i| nonzero(i, j))).collect();
         let by_rows = greedy_plan(&rows, false, max_extensions);
         let by_cols = greedy_plan(&cols, true, max_extensions);
         match (by_rows, by_cols) {
@@ -166,17 +161,6 @@ fn is_odd_permutation(order: &[usize]) -> bool {
         inversions += order[k + 1..].iter().filter(|&&b| b < a).count();
     }
     inversions % 2 == 1
-}
-
-fn require_square<R: Ring>(a: &Matrix<R>) -> Result<usize> {
-    if !a.is_square() {
-        return Err(Error::invalid(format!(
-            "the characteristic polynomial needs a square matrix, not {}×{}",
-            a.rows(),
-            a.cols()
-        )));
-    }
-    Ok(a.rows())
 }
 
 fn plan_for<R: Ring>(a: &Matrix<R>) -> Result<ExpansionPlan> {
