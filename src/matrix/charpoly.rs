@@ -97,7 +97,8 @@ pub fn berkowitz_multiplications(n: usize) -> u64 {
 /// ```
 ///
 /// # Errors
-/// When `a` is not square; [`Error::Interrupted`] when a progress sink stops Berkowitz.
+/// When `a` is not square; [`Error::Interrupted`] when a progress sink stops it (both
+/// methods report each row).
 pub fn charpoly<R: Ring>(a: &Matrix<R>) -> Result<DensePoly<R>> {
     let n = require_square(a)?;
     let r = a.ring();

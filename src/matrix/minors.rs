@@ -188,7 +188,8 @@ fn plan_for<R: Ring>(a: &Matrix<R>) -> Result<ExpansionPlan> {
 ///
 /// # Errors
 /// When `a` is not square, or it is too dense or too large for the method (see
-/// [`ExpansionPlan::new`]).
+/// [`ExpansionPlan::new`]); [`Error::Interrupted`] when a progress sink stops it (it reports
+/// each row, [`crate::progress`]).
 pub fn charpoly_minors<R: Ring>(a: &Matrix<R>) -> Result<DensePoly<R>> {
     let n = require_square(a)?;
     let r = a.ring().clone();
@@ -206,6 +207,7 @@ pub fn charpoly_minors<R: Ring>(a: &Matrix<R>) -> Result<DensePoly<R>> {
     // minor values: coefficients in x, low degree first
     let mut states: Vec<(u64, Vec<R::Element>)> = vec![(0, vec![r.one()])];
     for (level, &row) in plan.order.iter().enumerate() {
+        crate::progress::report("charpoly (minors): row", level as u64, n as u64)?;
         let mut index: HashMap<u64, usize> = HashMap::with_capacity(states.len() * 2);
         let mut next: Vec<(u64, Vec<R::Element>)> = Vec::new();
         for (used, value) in &states {
