@@ -13,14 +13,15 @@
 //!
 //! * [`charpoly_minors`] — over any commutative ring (division-free).
 //! * [`charpoly_minors_q`] — matrices over Q[t1..tk]: rows cleared of denominators, terms
-//!   with packed monomials and GMP integers, one division at the end. This is the fast path
+//!   with packed monomials and `i128` (when a bound allows) or GMP integers, one division at
+//!   the end. This is the fast path
 //!   of [`super::charpoly::charpoly_q`].
 
 use super::Matrix;
 use super::charpoly::require_square;
 use crate::domain::{RationalField, Ring};
 use crate::error::{Error, Result};
-use crate::poly::{DensePoly, MultiPoly, MultiPolyRing};
+use crate::poly::{DensePoly, MonomialPacking, MultiPoly, MultiPolyRing};
 use rug::{Integer, Rational};
 use std::collections::HashMap;
 
@@ -51,10 +52,10 @@ impl ExpansionPlan {
     /// Plans the expansion of `det(x·I − A)` for the non-zero pattern `nonzero(i, j)` of an
     /// `n × n` matrix `A` (the diagonal of `x·I − A` is always non-zero). Both the rows and the
     /// columns are tried, each in a greedy order (next the row that brings the fewest columns
-    /// not met before, then the shortest); the cheaper wins. `None` when `n` exceeds [`MINORS_MAX_DIMENSION`], or
-    /// every order needs more than [`MINORS_MAX_STATES`] sets at some step or more than
-    /// `max_extensions` extensions in all (planning stops there, so a dense matrix is
-    /// rejected after a few steps).
+    /// not met before, then the shortest); the one with fewer extensions wins. `None` when
+    /// `n` exceeds [`MINORS_MAX_DIMENSION`], or every order needs more than
+    /// [`MINORS_MAX_STATES`] sets at some step or more than `max_extensions` extensions in
+    /// all (planning stops there, so a dense matrix is rejected after a few steps).
     ///
     /// ```
     /// use hensel_lab::matrix::minors::ExpansionPlan;
@@ -148,8 +149,8 @@ fn extend(states: &[u64], row: u64) -> (Vec<u64>, u64) {
     (next, ext)
 }
 
-/// `+1` or `−1`: the sign that placing column `j` after the columns of `used` adds to the
-/// permutation (one transposition per used column greater than `j`).
+/// Whether placing column `j` after the columns of `used` changes the permutation's sign
+/// (one transposition per used column greater than `j`, so: whether there are an odd number).
 fn placement_sign_negative(used: u64, j: usize) -> bool {
     (used >> j >> 1).count_ones() % 2 == 1
 }
@@ -212,7 +213,9 @@ pub fn charpoly_minors<R: Ring>(a: &Matrix<R>) -> Result<DensePoly<R>> {
         let mut next: Vec<(u64, Vec<R::Element>)> = Vec::new();
         for (used, value) in &states {
             for j in 0..n {
-                if used >> j & 1 == 1 || (row != j && r.is_zero(entry(row, j))) {
+                let e = entry(row, j);
+                let e_nonzero = !r.is_zero(e);
+                if used >> j & 1 == 1 || (row != j && !e_nonzero) {
                     continue;
                 }
                 let set = used | 1 << j;
@@ -223,8 +226,7 @@ pub fn charpoly_minors<R: Ring>(a: &Matrix<R>) -> Result<DensePoly<R>> {
                 let target = &mut next[k].1;
                 let negative = placement_sign_negative(*used, j);
                 // the entry of x·I − A is −a (+ x on the diagonal)
-                let e = entry(row, j);
-                if !r.is_zero(e) {
+                if e_nonzero {
                     for (t, c) in value.iter().enumerate() {
                         let p = r.mul(e, c);
                         if negative {
@@ -256,66 +258,14 @@ pub fn charpoly_minors<R: Ring>(a: &Matrix<R>) -> Result<DensePoly<R>> {
     Ok(DensePoly::new(r, coeffs))
 }
 
-/// A polynomial with packed monomials (see [`Packing`]) and integer coefficients, terms in
+/// A polynomial with packed monomials (the ring's variables, then the characteristic
+/// variable, in the fields of a [`MonomialPacking`]) and integer coefficients, terms in
 /// increasing monomial order, no zeros.
-type PackedPoly = Vec<(u64, Integer)>;
-
-/// Monomials in the variables of the ring and the characteristic variable (the last slot),
-/// packed into one `u64` with a bit field per variable wide enough for its degree bound, so
-/// that a product of monomials is a sum of words.
-struct Packing {
-    shifts: Vec<u32>,
-    widths: Vec<u32>,
-}
-
-impl Packing {
-    /// Fields for the degree bounds `bounds` (the last is the characteristic variable's),
-    /// or `None` when they do not fit in 64 bits.
-    fn new(bounds: &[u64]) -> Option<Self> {
-        let mut shifts = Vec::with_capacity(bounds.len());
-        let mut widths = Vec::with_capacity(bounds.len());
-        let mut used = 0u32;
-        for &b in bounds {
-            let w = 64 - b.leading_zeros();
-            shifts.push(used);
-            widths.push(w);
-            used = used.checked_add(w)?;
-        }
-        (used <= 64).then_some(Packing { shifts, widths })
-    }
-
-    fn pack(&self, exps: &[u32], x: u32) -> u64 {
-        let last = self.shifts.len() - 1;
-        let mut m = if self.widths[last] == 0 {
-            0
-        } else {
-            (x as u64) << self.shifts[last]
-        };
-        for (v, &e) in exps.iter().enumerate() {
-            if self.widths[v] > 0 {
-                m |= (e as u64) << self.shifts[v];
-            }
-        }
-        m
-    }
-
-    fn unpack(&self, m: u64) -> (Vec<u32>, usize) {
-        let field = |v: usize| {
-            let w = self.widths[v];
-            if w == 0 {
-                0
-            } else {
-                ((m >> self.shifts[v]) & (u64::MAX >> (64 - w))) as u32
-            }
-        };
-        let last = self.shifts.len() - 1;
-        ((0..last).map(field).collect(), field(last) as usize)
-    }
-}
+type PackedPoly<C = Integer> = Vec<(u64, C)>;
 
 /// `det(x·I − A)` for a matrix over Q[t1..tk] by expansion into minors on integer
 /// polynomials: each row of `x·I − A` is multiplied by the least common multiple `d_i` of its
-/// denominators, the minors are kept as sorted lists of (packed monomial, GMP integer) terms,
+/// denominators, the minors are kept as sorted lists of (packed monomial, integer) terms,
 /// and the determinant is divided by `∏ d_i` once at the end. The coefficients of the result
 /// (in `x`) are polynomials of `a`'s ring, as those of
 /// [`super::charpoly::charpoly_berkowitz`].
@@ -361,9 +311,12 @@ pub fn charpoly_minors_q(
         }
     }
     bounds[nv] = n as u64;
-    let Some(packing) = Packing::new(&bounds) else {
+    let Some(packing) = MonomialPacking::for_bounds(&bounds) else {
         return Ok(None);
     };
+    let mut x = vec![0u32; nv + 1];
+    x[nv] = 1;
+    let x = packing.pack(&x);
     // the rows of D·(x·I − A) as packed integer polynomials
     let mut scale = Integer::from(1);
     let mut rows: Vec<Vec<PackedPoly>> = Vec::with_capacity(n);
@@ -383,11 +336,11 @@ pub fn charpoly_minors_q(
                     .terms()
                     .map(|(e, c)| {
                         let z = -(c.numer() * Integer::from(d.div_exact_ref(c.denom())));
-                        (packing.pack(e, 0), z)
+                        (packing.pack(e), z)
                     })
                     .collect();
                 if i == j {
-                    terms.push((packing.pack(&vec![0; nv], 1), d.clone()));
+                    terms.push((x, d.clone()));
                 }
                 terms.sort_unstable_by_key(|t| t.0);
                 terms
@@ -406,19 +359,19 @@ pub fn charpoly_minors_q(
             .sum();
         bound *= norm;
     }
-    let det: PackedPoly = if bound.significant_bits() <= 126 {
-        let small: Vec<Vec<Vec<(u64, i128)>>> = rows
-            .iter()
-            .map(|row| {
-                row.iter()
-                    .map(|e| {
-                        e.iter()
-                            .map(|(m, c)| (*m, c.to_i128().unwrap_or(0)))
-                            .collect()
-                    })
-                    .collect()
-            })
-            .collect();
+    // (every entry's coefficient is below its row's norm, so the conversion succeeds)
+    let small: Option<Vec<Vec<PackedPoly<i128>>>> = (bound.significant_bits() <= 126)
+        .then(|| {
+            rows.iter()
+                .map(|row| {
+                    row.iter()
+                        .map(|e| e.iter().map(|(m, c)| Some((*m, c.to_i128()?))).collect())
+                        .collect()
+                })
+                .collect()
+        })
+        .flatten();
+    let det: PackedPoly = if let Some(small) = small {
         match expand(&plan, &small, max_term_products) {
             Some(d) => d.into_iter().map(|(m, c)| (m, Integer::from(c))).collect(),
             None => return Ok(None),
@@ -433,9 +386,11 @@ pub fn charpoly_minors_q(
         scale = -scale;
     }
     let mut by_degree: Vec<Vec<(Vec<u32>, Rational)>> = vec![Vec::new(); n + 1];
+    let mut exps = vec![0u32; nv + 1];
     for (m, c) in det {
-        let (exps, k) = packing.unpack(m);
-        by_degree[k].push((exps, Rational::from((c, scale.clone()))));
+        packing.unpack(m, &mut exps);
+        let k = exps[nv] as usize;
+        by_degree[k].push((exps[..nv].to_vec(), Rational::from((c, scale.clone()))));
     }
     let coeffs = by_degree
         .into_iter()
@@ -489,11 +444,11 @@ impl Coefficient for Integer {
 /// products of terms would be needed.
 fn expand<C: Coefficient>(
     plan: &ExpansionPlan,
-    rows: &[Vec<Vec<(u64, C)>>],
+    rows: &[Vec<PackedPoly<C>>],
     max_term_products: u64,
-) -> Option<Vec<(u64, C)>> {
+) -> Option<PackedPoly<C>> {
     let n = rows.len();
-    let entry = |row: usize, col: usize| -> &Vec<(u64, C)> {
+    let entry = |row: usize, col: usize| -> &PackedPoly<C> {
         if plan.transposed {
             &rows[col][row]
         } else {
@@ -501,11 +456,11 @@ fn expand<C: Coefficient>(
         }
     };
     let mut budget = max_term_products;
-    let mut states: Vec<(u64, Vec<(u64, C)>)> = vec![(0, vec![(0, C::one())])];
+    let mut states: Vec<(u64, PackedPoly<C>)> = vec![(0, vec![(0, C::one())])];
     let mut index: HashMap<u64, usize> = HashMap::new();
     for &row in &plan.order {
         index.clear();
-        let mut next: Vec<(u64, Vec<(u64, C)>)> = Vec::new();
+        let mut next: Vec<(u64, PackedPoly<C>)> = Vec::new();
         for (used, value) in &states {
             for j in 0..n {
                 let e = entry(row, j);
@@ -538,9 +493,9 @@ fn expand<C: Coefficient>(
 }
 
 /// Sorts `terms` by monomial, adds equal monomials and drops zeros.
-fn collect_terms<C: Coefficient>(mut terms: Vec<(u64, C)>) -> Vec<(u64, C)> {
+fn collect_terms<C: Coefficient>(mut terms: PackedPoly<C>) -> PackedPoly<C> {
     terms.sort_unstable_by_key(|t| t.0);
-    let mut out: Vec<(u64, C)> = Vec::with_capacity(terms.len());
+    let mut out: PackedPoly<C> = Vec::with_capacity(terms.len());
     for (m, c) in terms {
         match out.last_mut() {
             Some((last, acc)) if *last == m => C::accumulate(acc, c),

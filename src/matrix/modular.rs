@@ -218,30 +218,37 @@ fn interpolate(f: &Zp, s: &Simplex, vals: &mut [u64], inv_small: &[u64]) {
 /// reduction per prime: the size of the modular method, for cost comparisons. Saturates at
 /// `u64::MAX`.
 pub(crate) fn evaluation_points(a: &Matrix<MultiPolyRing<RationalField>>) -> u64 {
-    let nv = a.ring().vars().len();
-    let k = (0..nv)
-        .filter(|&v| {
-            a.entries()
-                .iter()
-                .any(|e| e.degree_in(v).is_some_and(|d| d > 0))
-        })
-        .count() as u64;
-    let e_deg = a
-        .entries()
-        .iter()
-        .filter_map(|e| e.total_degree())
-        .max()
-        .unwrap_or(0);
-    let deg = a.rows() as u64 * e_deg;
+    let (active, e_deg) = grid_shape(a);
+    let deg = (a.rows() * e_deg) as u64;
     // C(deg + k, k), one factor at a time (each partial product is a binomial coefficient)
     let mut c: u128 = 1;
-    for i in 1..=k as u128 {
+    for i in 1..=active.len() as u128 {
         c = c * (deg as u128 + i) / i;
         if c > u64::MAX as u128 {
             return u64::MAX;
         }
     }
     c as u64
+}
+
+/// The variables that occur in `a` (the grid's dimensions) and the largest total degree of an
+/// entry, `e`: the coefficients of `det(y·I − A)` have total degree at most `n·e` (the grid's
+/// degree).
+fn grid_shape(a: &Matrix<MultiPolyRing<RationalField>>) -> (Vec<usize>, usize) {
+    let active: Vec<usize> = (0..a.ring().vars().len())
+        .filter(|&v| {
+            a.entries()
+                .iter()
+                .any(|e| e.degree_in(v).is_some_and(|d| d > 0))
+        })
+        .collect();
+    let e_deg = a
+        .entries()
+        .iter()
+        .filter_map(|e| e.total_degree())
+        .max()
+        .unwrap_or(0) as usize;
+    (active, e_deg)
 }
 
 /// `det(x·I − A)` for a matrix over Q[t1..tk] (the same result as
@@ -294,14 +301,8 @@ pub fn charpoly_modular(
     if n == 0 {
         return charpoly_berkowitz(a);
     }
-    // active variables and the common denominator
-    let active: Vec<usize> = (0..vars.len())
-        .filter(|&v| {
-            a.entries()
-                .iter()
-                .any(|e| e.degree_in(v).is_some_and(|d| d > 0))
-        })
-        .collect();
+    // active variables, the grid's degree and the common denominator
+    let (active, e_deg) = grid_shape(a);
     let k = active.len();
     let mut den = Integer::from(1);
     for e in a.entries() {
@@ -311,12 +312,6 @@ pub fn charpoly_modular(
             }
         }
     }
-    let e_deg = a
-        .entries()
-        .iter()
-        .filter_map(|e| e.total_degree())
-        .max()
-        .unwrap_or(0) as usize;
     let deg = n * e_deg;
     let Some(simplex) = Simplex::new(k, deg) else {
         return charpoly_berkowitz(a);

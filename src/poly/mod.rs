@@ -13,6 +13,7 @@ mod assign;
 mod dense;
 mod display;
 mod multi;
+pub(crate) use multi::MonomialPacking;
 mod parse;
 mod qpoly;
 mod series;

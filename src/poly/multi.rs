@@ -96,7 +96,7 @@ impl Vars {
 }
 
 /// Bit fields for packing the exponent vectors of a product into one `u64`.
-struct MonomialPacking {
+pub(crate) struct MonomialPacking {
     shifts: Vec<u32>,
     masks: Vec<u64>,
 }
@@ -108,7 +108,7 @@ impl MonomialPacking {
     }
 
     /// A packing whose field `k` holds every exponent up to `bounds[k]`, if 64 bits suffice.
-    fn for_bounds(bounds: &[u64]) -> Option<Self> {
+    pub(crate) fn for_bounds(bounds: &[u64]) -> Option<Self> {
         let n = bounds.len();
         let mut shifts = Vec::with_capacity(n);
         let mut masks = Vec::with_capacity(n);
@@ -139,13 +139,15 @@ impl MonomialPacking {
         Some(self)
     }
 
-    fn pack(&self, e: &[u32]) -> u64 {
+    /// The exponents `e` packed (fields beyond `e`'s length are zero).
+    pub(crate) fn pack(&self, e: &[u32]) -> u64 {
         e.iter()
             .zip(&self.shifts)
             .fold(0u64, |acc, (&x, &s)| acc | ((x as u64) << s))
     }
 
-    fn unpack(&self, k: u64, out: &mut [u32]) {
+    /// The exponents of the packed monomial `k`, into `out` (one per field).
+    pub(crate) fn unpack(&self, k: u64, out: &mut [u32]) {
         for (i, o) in out.iter_mut().enumerate() {
             *o = ((k >> self.shifts[i]) & self.masks[i]) as u32;
         }

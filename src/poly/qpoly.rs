@@ -156,14 +156,9 @@ impl QPoly {
         if self.den == 1 {
             return;
         }
-        let mut g = self.den.clone();
-        for c in &self.num {
-            if *c != 0 {
-                g.gcd_mut(c);
-                if g == 1 {
-                    return;
-                }
-            }
+        let g = content_gcd(&self.num, &self.den);
+        if g == 1 {
+            return;
         }
         for c in &mut self.num {
             c.div_exact_mut(&g);
