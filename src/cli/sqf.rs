@@ -18,19 +18,27 @@
 use super::series::assignments;
 use super::{AircraftArgs, FieldArgs, OutputArgs, PolySourceArgs, poly_or_aircraft};
 use crate::algorithms::approx_gcd::{
-    APPROX_GCD_FIELDS, ApproxGcd, ApproxGcdOptions, Weights, approx_gcd_json, approx_gcd_of_exact,
+    APPROX_GCD_FIELDS, ApproxGcd, ApproxGcdOptions, Weights, approx_gcd_in_field, approx_gcd_json,
+    approx_gcd_of_exact,
 };
 use crate::algorithms::gcd::gcd_exact;
+use crate::algorithms::linalg::LsqField;
 use crate::algorithms::sqf::{
     APPROX_SQF_FIELDS, ApproxSqf, NoiseOptions, NoiseSource, NoiseSqf, SqfOptions,
-    approx_squarefree_of_exact, decimal_noise, exact_squarefree, ladder_json, noise_field,
-    noise_json, squarefree_at_noise_mpfr, squarefree_at_noise_of_exact, squarefree_input,
+    approx_squarefree_of_exact, decimal_noise, exact_squarefree, ladder_json, noise_answer_json,
+    noise_field, noise_json, squarefree_at_noise_complex, squarefree_at_noise_mpfr,
+    squarefree_at_noise_of_exact, squarefree_input,
 };
-use crate::domain::{FieldSpec, Magnitude, MpfrField, NumericRing, RationalField, RealField, Ring};
+use crate::domain::{
+    ComplexF64Field, ComplexMpfrField, ConvertExact, FieldSpec, Magnitude, MpfrField, NumericRing,
+    RationalField, RealField, Ring,
+};
 use crate::encode::json::{Envelope, JsonField};
 use crate::error::{Error, Result};
 use crate::poly::substitute_values;
-use crate::poly::{DensePoly, MultiPoly, parse_exact};
+use crate::poly::{
+    DensePoly, MultiPoly, ParseOptions, parse_exact, parse_with, reduce_imaginary_unit,
+};
 use rug::{Float, Rational};
 use serde_json::Value;
 
@@ -226,6 +234,9 @@ pub fn parse_weights(text: &str) -> Result<Weights> {
 /// bad tolerance, precision or weight name, options of `--approx` without it, or a degree
 /// below 2 with `--approx`.
 pub fn sqf_report(args: &SqfInput) -> Result<(String, Value)> {
+    if let Some(spec) = args.field.filter(|f| f.is_complex()) {
+        return complex_sqf(args, spec);
+    }
     let (p, var) = squarefree_input(&args.poly, args.var.as_deref())?;
     if !args.approx {
         if args.tol.is_some()
@@ -273,6 +284,58 @@ fn noise_sqf(
     noise: &str,
     args: &SqfInput,
 ) -> Result<(String, Value)> {
+    let NoiseRequest {
+        theta,
+        decimal,
+        opts,
+    } = noise_request(noise, args)?;
+    let n = p.degree().unwrap_or(0);
+    match args.field {
+        None | Some(FieldSpec::Q) => {
+            let start = theta.or(decimal.map(|d| d.0)).unwrap_or(Magnitude::ZERO);
+            let FieldSpec::Mpfr(bits) = noise_field(FieldSpec::Q, start, n) else {
+                return Err(Error::Internal("noise_field of q is not MPFR".into()));
+            };
+            let exact = theta.is_none() && decimal.is_none();
+            let given = if exact { Some(Magnitude::ZERO) } else { theta };
+            let (a, source) = squarefree_at_noise_mpfr(p, bits, given, decimal, &opts)?;
+            let source = if exact { NoiseSource::Roundoff } else { source };
+            let name = format!(
+                "q, numerical phases in mpfr:{}",
+                a.precision_bits.unwrap_or(bits)
+            );
+            Ok(noise_output(
+                &a,
+                noise_json(&a, source, var),
+                source,
+                var,
+                &name,
+            ))
+        }
+        Some(spec) => {
+            let name = spec.to_string();
+            crate::with_real_field!(spec, f => {
+                let (a, source) = squarefree_at_noise_of_exact(p, &f, theta, decimal, &opts)?;
+                Ok(noise_output(&a, noise_json(&a, source, var), source, var, &name))
+            }, other => Err(Error::invalid(format!(
+                "sqf --approx --noise runs over {APPROX_SQF_FIELDS}, not --field {other}"
+            ))))
+        }
+    }
+}
+
+/// What `--noise` asks for, over the real and the complex fields alike.
+struct NoiseRequest {
+    /// The noise given (`None`: from the data).
+    theta: Option<Magnitude>,
+    /// The noise of the input's decimals ([`decimal_noise`]) and their digits.
+    decimal: Option<(Magnitude, u32)>,
+    /// The options (weights; the noise is set when it is known).
+    opts: NoiseOptions,
+}
+
+/// The checks and options of `--noise` shared by the real and the complex fields.
+fn noise_request(noise: &str, args: &SqfInput) -> Result<NoiseRequest> {
     if args.tol.is_some() {
         return Err(Error::invalid(
             "--noise and --tol exclude each other: the noise level is the tolerance",
@@ -293,34 +356,64 @@ fn noise_sqf(
         Some(w) => parse_weights(w)?,
         None => Weights::Coefficientwise,
     };
-    let opts = NoiseOptions::new(Magnitude::ZERO).with_weights(weights);
-    let n = p.degree().unwrap_or(0);
-    match args.field {
-        None | Some(FieldSpec::Q) => {
-            let start = theta.or(decimal.map(|d| d.0)).unwrap_or(Magnitude::ZERO);
-            let FieldSpec::Mpfr(bits) = noise_field(FieldSpec::Q, start, n) else {
-                return Err(Error::Internal("noise_field of q is not MPFR".into()));
-            };
-            let exact = theta.is_none() && decimal.is_none();
-            let given = if exact { Some(Magnitude::ZERO) } else { theta };
-            let (a, source) = squarefree_at_noise_mpfr(p, bits, given, decimal, &opts)?;
-            let source = if exact { NoiseSource::Roundoff } else { source };
-            let name = format!(
-                "q, numerical phases in mpfr:{}",
-                a.precision_bits.unwrap_or(bits)
-            );
-            Ok(noise_output(&a, source, var, &name))
+    Ok(NoiseRequest {
+        theta,
+        decimal,
+        opts: NoiseOptions::new(Magnitude::ZERO).with_weights(weights),
+    })
+}
+
+/// `sqf` over a complex field (`--field complex-f64` or `complex-mpfr:BITS`): the variable
+/// `I` of the input is the imaginary unit; only the structure at a noise level
+/// (`--approx --noise`) runs there.
+fn complex_sqf(args: &SqfInput, spec: FieldSpec) -> Result<(String, Value)> {
+    let Some(noise) = args.noise.as_deref().filter(|_| args.approx) else {
+        return Err(Error::invalid(format!(
+            "over --field {spec}, sqf runs as the structure at a noise level only: give --approx --noise [THETA] (the exact decomposition and the tolerance ladder are over Q and the real fields)"
+        )));
+    };
+    let request = noise_request(noise, args)?;
+    match spec {
+        FieldSpec::ComplexF64 => complex_noise_sqf(args, &ComplexF64Field, &spec, request),
+        FieldSpec::ComplexMpfr(bits) => {
+            let field = ComplexMpfrField::try_new(bits)?;
+            complex_noise_sqf(args, &field, &spec, request)
         }
-        Some(spec) => {
-            let name = spec.to_string();
-            crate::with_real_field!(spec, f => {
-                let (a, source) = squarefree_at_noise_of_exact(p, &f, theta, decimal, &opts)?;
-                Ok(noise_output(&a, source, var, &name))
-            }, other => Err(Error::invalid(format!(
-                "sqf --approx --noise runs over {APPROX_SQF_FIELDS}, not --field {other}"
-            ))))
-        }
+        other => Err(Error::Internal(format!("{other} is not a complex field"))),
     }
+}
+
+fn complex_noise_sqf<K>(
+    args: &SqfInput,
+    field: &K,
+    spec: &FieldSpec,
+    request: NoiseRequest,
+) -> Result<(String, Value)>
+where
+    K: LsqField + JsonField,
+    K::Real: JsonField,
+{
+    let poly = match args.poly.vars().index_of("I") {
+        Some(i) => reduce_imaginary_unit(&args.poly, i, field)?,
+        None => args.poly.change_field(field)?,
+    };
+    let (p, var) = poly.to_dense(args.var.as_deref())?;
+    crate::limits::check_univariate_work(
+        "the multiplicity structure at a noise level",
+        p.degree().unwrap_or(0) as u64,
+        4,
+        1,
+    )?;
+    let (noise, source) = match (request.theta, request.decimal) {
+        (Some(t), _) => (t, NoiseSource::Given),
+        (None, Some((t, d))) => (t, NoiseSource::DecimalDigits(d)),
+        (None, None) => (field.unit_roundoff(), NoiseSource::Roundoff),
+    };
+    let mut opts = request.opts;
+    opts.noise = noise;
+    let a = squarefree_at_noise_complex(&p, &opts)?;
+    let body = noise_answer_json(&a, source, &var);
+    Ok(noise_output(&a, body, source, &var, &spec.to_string()))
 }
 
 /// Parses `--noise`: a non-negative number such as `1e-10` (any exponent), read exactly.
@@ -334,14 +427,18 @@ fn parse_noise(text: &str) -> Result<Magnitude> {
     Ok(Magnitude::from_rational(&q))
 }
 
-fn noise_output<F: RealField + JsonField>(
+fn noise_output<F>(
     a: &NoiseSqf<F>,
+    body: Value,
     source: NoiseSource,
     var: &str,
     field_name: &str,
-) -> (String, Value) {
-    let body = noise_json(a, source, var);
+) -> (String, Value)
+where
+    F: LsqField + JsonField,
+{
     let field = a.working.ring();
+    let real = field.real_field();
     let bits = a.precision_bits.unwrap_or(128);
     let s = &a.answer;
     let mut text = format!(
@@ -358,11 +455,13 @@ fn noise_output<F: RealField + JsonField>(
         if s.structure.len() > 12 && *m == 1 {
             continue;
         }
-        let re = num(field, &z.re, bits);
-        let root = if field.is_zero(&z.im) {
+        let re = num(&real, &z.re, bits);
+        let root = if real.is_zero(&z.im) {
             re
+        } else if real.sign(&z.im) < 0 {
+            format!("{re} - {}*I", num(&real, &real.neg(&z.im), bits))
         } else {
-            format!("{re} + {}*I", num(field, &z.im, bits))
+            format!("{re} + {}*I", num(&real, &z.im, bits))
         };
         text += &format!("    {var} = {root}  (multiplicity {m})\n");
     }
@@ -436,22 +535,27 @@ fn tidy(s: &str) -> String {
 }
 
 /// A polynomial with decimal coefficients at `bits` bits.
-fn poly_string<F: RealField>(p: &DensePoly<F>, var: &str, bits: u32) -> String {
+fn poly_string<F: ConvertExact>(p: &DensePoly<F>, var: &str, bits: u32) -> String {
     let field = p.ring();
-    let r = MpfrField::new(bits.max(53));
-    let q = DensePoly::new(
-        r,
-        p.coeffs()
+    let parts: Vec<(Rational, Rational)> = p
+        .coeffs()
+        .iter()
+        .map(|c| field.to_rational_parts(c).unwrap_or_default())
+        .collect();
+    let bits = bits.max(53);
+    let text = if parts.iter().all(|(_, im)| *im.numer() == 0) {
+        let r = MpfrField::new(bits);
+        let coeffs = parts.iter().map(|(re, _)| r.from_rational(re)).collect();
+        DensePoly::new(r, coeffs).display(var).to_string()
+    } else {
+        let c = ComplexMpfrField::new(bits);
+        let coeffs = parts
             .iter()
-            .map(|c| {
-                field
-                    .to_rational(c)
-                    .map(|x| r.from_rational(&x))
-                    .unwrap_or_else(|_| r.zero())
-            })
-            .collect(),
-    );
-    tidy_poly(&q.display(var).to_string())
+            .map(|(re, im)| c.from_rational_parts(re, im).unwrap_or_else(|_| c.zero()))
+            .collect();
+        DensePoly::new(c, coeffs).display(var).to_string()
+    };
+    tidy_poly(&text)
 }
 
 /// Strips the trailing zeros MPFR printing leaves in a polynomial's coefficients.
@@ -462,8 +566,13 @@ fn tidy_poly(s: &str) -> String {
                 Some(i) => (&tok[..i], &tok[i..]),
                 None => (tok, ""),
             };
+            // a complex coefficient prints as "(re + im*I)": its real part keeps the "("
+            let (open, coef) = match coef.strip_prefix('(') {
+                Some(c) => ("(", c),
+                None => ("", coef),
+            };
             if coef.chars().next().is_some_and(|c| c.is_ascii_digit()) && coef.contains('.') {
-                format!("{}{rest}", tidy(coef))
+                format!("{open}{}{rest}", tidy(coef))
             } else {
                 tok.to_string()
             }
@@ -550,13 +659,11 @@ fn ladder_output<F: RealField + JsonField>(
 /// Parse errors; [`Error::InvalidInput`] for a bad tolerance, precision or weight name,
 /// several variables with `--tol`, or two zero inputs with `--tol`.
 pub fn gcd_command(args: &GcdArgs) -> Result<(String, Value)> {
-    let a = parse_exact(&args.a)?;
-    let b = parse_exact(&args.b)?;
     let Some(tol) = &args.tol else {
         if args.field.given().is_some() || args.weights.is_some() {
             return Err(Error::invalid("--field, --prec and --weights need --tol"));
         }
-        return exact_gcd(&a, &b);
+        return exact_gcd(&parse_exact(&args.a)?, &parse_exact(&args.b)?);
     };
     let tol = parse_tolerance(tol)?;
     let weights = match &args.weights {
@@ -567,12 +674,39 @@ pub fn gcd_command(args: &GcdArgs) -> Result<(String, Value)> {
         .with_tolerance(tol)
         .with_weights(weights);
     let field = args.field.field_or(FieldSpec::Q);
-    crate::with_real_field!(field, f => {
-        let (r, var) = approx_gcd_of_exact(&a, &b, args.var.as_deref(), &f, &opts)?;
-        Ok(gcd_output(&r, &var, f.precision_bits().unwrap_or(128), weights))
-    }, other => Err(Error::invalid(format!(
-        "gcd --tol runs over {APPROX_GCD_FIELDS}, not --field {other}"
-    ))))
+    match field {
+        FieldSpec::ComplexF64 => complex_gcd(args, &ComplexF64Field, 53, &opts),
+        FieldSpec::ComplexMpfr(bits) => {
+            complex_gcd(args, &ComplexMpfrField::try_new(bits)?, bits, &opts)
+        }
+        _ => {
+            let a = parse_exact(&args.a)?;
+            let b = parse_exact(&args.b)?;
+            crate::with_real_field!(field, f => {
+                let (r, var) = approx_gcd_of_exact(&a, &b, args.var.as_deref(), &f, &opts)?;
+                Ok(gcd_output(&r, &var, f.precision_bits().unwrap_or(128), weights))
+            }, other => Err(Error::invalid(format!(
+                "gcd --tol runs over {APPROX_GCD_FIELDS}, not --field {other}"
+            ))))
+        }
+    }
+}
+
+/// `gcd --tol` over a complex field: the inputs are read with `I` as the imaginary unit.
+fn complex_gcd<K: LsqField + JsonField>(
+    args: &GcdArgs,
+    field: &K,
+    bits: u32,
+    opts: &ApproxGcdOptions,
+) -> Result<(String, Value)> {
+    let parse_options = ParseOptions {
+        imaginary_unit: Some("I".to_string()),
+        ..Default::default()
+    };
+    let a = parse_with(&args.a, field, &parse_options)?;
+    let b = parse_with(&args.b, field, &parse_options)?;
+    let (r, var) = approx_gcd_in_field(&a, &b, args.var.as_deref(), opts)?;
+    Ok(gcd_output(&r, &var, bits, opts.weights))
 }
 
 fn exact_gcd(
@@ -585,7 +719,7 @@ fn exact_gcd(
     Ok((text, value))
 }
 
-fn gcd_output<F: RealField + JsonField>(
+fn gcd_output<F: LsqField + JsonField>(
     r: &ApproxGcd<F>,
     var: &str,
     bits: u32,

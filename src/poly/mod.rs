@@ -27,7 +27,7 @@ pub use multi::{
 };
 pub use parse::{
     MAX_BITS, MAX_DEGREE, MAX_DEPTH, MAX_EXPONENT, MAX_TERMS, ParseOptions, parse, parse_exact,
-    parse_with,
+    parse_with, reduce_imaginary_unit,
 };
 pub use qpoly::QPoly;
 pub use series::Series;

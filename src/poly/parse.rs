@@ -102,10 +102,39 @@ pub fn parse_with<R: ConvertExact>(
     options: &ParseOptions,
 ) -> Result<MultiPoly<R>> {
     let (p, imag) = parse_exact_with(text, options)?;
-    let Some(i) = imag else {
-        return p.change_field(field);
-    };
-    // the imaginary unit was expanded as an extra variable: reduce I^2 = -1 and combine
+    match imag {
+        Some(i) => reduce_imaginary_unit(&p, i, field),
+        None => p.change_field(field),
+    }
+}
+
+/// The exact polynomial `p`, in which the variable number `i` stands for the imaginary
+/// unit, reduced by `i² = −1` and rounded once per coefficient into `field` (a complex
+/// field; a real field takes only real results). The variable `i` is dropped.
+///
+/// ```
+/// use hensel_lab::domain::ComplexF64Field;
+/// use hensel_lab::poly::{parse_exact, reduce_imaginary_unit};
+/// let p = parse_exact("(x - I)^2").unwrap(); // variables I, x
+/// let c = reduce_imaginary_unit(&p, 0, &ComplexF64Field).unwrap();
+/// assert_eq!(c.vars().names(), ["x"]);
+/// assert_eq!(c.to_string(), "x^2 + -2*I*x + -1");
+/// ```
+///
+/// # Errors
+/// [`Error::InvalidInput`] when `i` is not a variable of `p`;
+/// [`Error::NotRepresentable`] when a coefficient has no image in `field`.
+pub fn reduce_imaginary_unit<R: ConvertExact>(
+    p: &MultiPoly<RationalField>,
+    i: usize,
+    field: &R,
+) -> Result<MultiPoly<R>> {
+    if i >= p.vars().len() {
+        return Err(Error::invalid(format!(
+            "the imaginary unit is variable {i}, but the polynomial has {} variables",
+            p.vars().len()
+        )));
+    }
     let vars = Vars::new(
         p.vars()
             .names()

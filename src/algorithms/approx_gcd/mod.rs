@@ -1,5 +1,6 @@
 //! Approximate GCD of univariate polynomials with inexact coefficients, over any real field
-//! (MPFR at any precision, f64, or exact rationals with the tolerance driving the decisions).
+//! (MPFR at any precision, f64, or exact rationals with the tolerance driving the decisions)
+//! and over the complex fields (complex f64, complex MPFR at any precision).
 //!
 //! # The problem
 //!
@@ -38,6 +39,11 @@
 //!    the candidate: the degree is **accepted when `β ≤ ε`** (a *sufficient* test), otherwise
 //!    the scan continues with `k − 1`. Degree 0 (`u = 1`) always succeeds.
 //!
+//! **Complex coefficients.** Every step is complex-linear least squares or a complex null
+//! vector; it runs on the real form of the complex matrices ([`LsqQr`]: the same singular
+//! values, the same solutions), the norms are `Σ |c_j|²` and the scaling row is
+//! `r = conj(u₀)/‖u₀‖²`. A real input gives the same GCD either way.
+//!
 //! The linear algebra uses no square roots (Gram–Schmidt with unnormalised columns; norms
 //! compared squared), so it runs unchanged over exact rationals: there the null vector of an
 //! exactly singular `S_k` is exact, and the GCD of an exact common factor comes out exactly
@@ -53,12 +59,12 @@ mod problem;
 mod refine;
 mod request;
 
-use crate::algorithms::linalg::Mgs;
-use crate::domain::{Magnitude, NumericRing, RealField};
+use crate::algorithms::linalg::{LsqField, LsqQr, RealOf};
+use crate::domain::{Field, Magnitude, NumericRing, RealField, Ring};
 use crate::error::{Error, Result};
 use crate::poly::DensePoly;
 use problem::GcdProblem;
-pub use request::{APPROX_GCD_FIELDS, approx_gcd_json, approx_gcd_of_exact};
+pub use request::{APPROX_GCD_FIELDS, approx_gcd_in_field, approx_gcd_json, approx_gcd_of_exact};
 
 /// The diagonal weights of the coefficient norm in which backward errors are measured.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -77,32 +83,35 @@ pub enum Weights {
 
 impl Weights {
     /// The weight vector of `c` in the field of `c`.
-    pub(crate) fn of<F: RealField>(&self, field: &F, c: &[F::Element]) -> Vec<F::Element> {
-        let norm_inf = c
+    pub(crate) fn of<K: LsqField>(&self, field: &K, c: &[K::Element]) -> Vec<K::Element> {
+        let real = field.real_field();
+        let moduli: Vec<RealOf<K>> = c.iter().map(|x| field.modulus(x)).collect();
+        let norm_inf = moduli
             .iter()
-            .map(|x| field.abs(x))
-            .fold(field.zero(), |a, b| if field.lt(&a, &b) { b } else { a });
-        c.iter()
-            .map(|x| {
-                let a = field.abs(x);
-                match self {
-                    Weights::Normwise => field.one(),
+            .cloned()
+            .fold(real.zero(), |a, b| if real.lt(&a, &b) { b } else { a });
+        moduli
+            .into_iter()
+            .map(|a| {
+                let w = match self {
+                    Weights::Normwise => real.one(),
                     Weights::Hybrid => {
-                        if field.lt(&field.one(), &a) {
-                            field.try_inv(&a).unwrap_or_else(|_| field.one())
+                        if real.lt(&real.one(), &a) {
+                            real.try_inv(&a).unwrap_or_else(|_| real.one())
                         } else {
-                            field.one()
+                            real.one()
                         }
                     }
                     Weights::Coefficientwise => {
-                        let d = if field.is_zero(&a) {
+                        let d = if real.is_zero(&a) {
                             norm_inf.clone()
                         } else {
                             a
                         };
-                        field.try_inv(&d).unwrap_or_else(|_| field.one())
+                        real.try_inv(&d).unwrap_or_else(|_| real.one())
                     }
-                }
+                };
+                field.from_real(&w)
             })
             .collect()
     }
@@ -276,7 +285,7 @@ pub struct ApproxGcd<F: NumericRing> {
 /// // below the perturbation the GCD is trivial
 /// assert_eq!(approx_gcd(&f, &g, &ApproxGcdOptions::new(1e-13)).unwrap().degree, 0);
 /// ```
-pub fn approx_gcd<F: RealField>(
+pub fn approx_gcd<F: LsqField>(
     a: &DensePoly<F>,
     b: &DensePoly<F>,
     opts: &ApproxGcdOptions,
@@ -299,7 +308,7 @@ pub fn approx_gcd<F: RealField>(
 
 /// Over an exact field: when the inputs have an exact common factor of the accepted degree,
 /// report it exactly (`β = 0`) instead of the rounded iterate.
-fn exact_override<F: RealField>(
+fn exact_override<F: LsqField>(
     a: &DensePoly<F>,
     b: &DensePoly<F>,
     result: &mut ApproxGcd<F>,
@@ -336,7 +345,7 @@ fn exact_override<F: RealField>(
 /// # Errors
 /// [`Error::InvalidInput`] when `k` exceeds `min(deg a, deg b)` or an input is zero;
 /// [`Error::NotRepresentable`] for a NaN or infinite coefficient.
-pub fn approx_gcd_of_degree<F: RealField>(
+pub fn approx_gcd_of_degree<F: LsqField>(
     a: &DensePoly<F>,
     b: &DensePoly<F>,
     k: usize,
@@ -361,7 +370,7 @@ pub fn approx_gcd_of_degree<F: RealField>(
     if k == 0 {
         return Ok(problem.trivial(Vec::new()));
     }
-    let mut sylv = Mgs::new(field.clone(), opts.exact_bits);
+    let mut sylv = LsqQr::new(field.clone(), opts.exact_bits);
     let mut columns = Vec::new();
     for kk in (k..=m.min(n)).rev() {
         problem.extend_sylvester(&mut sylv, &mut columns, kk);
@@ -381,7 +390,7 @@ pub fn approx_gcd_of_degree<F: RealField>(
 /// updated QR of the Sylvester matrices. Used for rigorous lower bounds: a pair within
 /// unweighted distance `δ` of a pair with a GCD of degree `≥ k` has
 /// `σ_min(S_k) ≤ √(max(m, n) − k + 1)·δ` (up to rounding).
-pub(crate) fn sylvester_sigmas<F: RealField>(
+pub(crate) fn sylvester_sigmas<F: LsqField>(
     a: &DensePoly<F>,
     b: &DensePoly<F>,
     exact_bits: u32,
@@ -395,7 +404,7 @@ pub(crate) fn sylvester_sigmas<F: RealField>(
     let mut opts = ApproxGcdOptions::new(1e-10);
     opts.exact_bits = exact_bits;
     let problem = GcdProblem::new(a, b, ones_a, ones_b, &opts);
-    let mut qr = Mgs::new(field.clone(), exact_bits);
+    let mut qr = LsqQr::new(field.clone(), exact_bits);
     let mut columns = Vec::new();
     let mut out = Vec::new();
     for k in (1..=m.min(n)).rev() {

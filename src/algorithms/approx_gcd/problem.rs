@@ -5,12 +5,12 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::{ApproxGcd, ApproxGcdOptions, GcdAttempt, Weights};
-use crate::algorithms::linalg::{Mgs, Snap, norm2_squared, rounding_floor, weighted_norm2_squared};
-use crate::domain::{Magnitude, NumericRing, RealField};
+use crate::algorithms::linalg::{LsqField, LsqQr, Snap, rounding_floor};
+use crate::domain::{Magnitude, NumericRing, Ring};
 use crate::error::Result;
 use crate::poly::DensePoly;
 
-pub(super) struct GcdProblem<F: RealField> {
+pub(super) struct GcdProblem<F: LsqField> {
     pub(super) field: F,
     pub(super) f: Vec<F::Element>,
     pub(super) g: Vec<F::Element>,
@@ -30,7 +30,7 @@ pub(super) struct GcdProblem<F: RealField> {
     pub(super) inv_w_max: Magnitude,
     pub(super) opts: ApproxGcdOptions,
     pub(super) floor: Magnitude,
-    pub(super) snap: Snap<F>,
+    pub(super) snap: Snap<F::Real>,
 }
 
 pub(super) struct Candidate<F: NumericRing> {
@@ -44,7 +44,7 @@ pub(super) struct Candidate<F: NumericRing> {
     pub(super) iterations: usize,
 }
 
-impl<F: RealField> GcdProblem<F> {
+impl<F: LsqField> GcdProblem<F> {
     pub(super) fn new(
         a: &DensePoly<F>,
         b: &DensePoly<F>,
@@ -53,19 +53,18 @@ impl<F: RealField> GcdProblem<F> {
         opts: &ApproxGcdOptions,
     ) -> Self {
         let field = a.ring().clone();
-        let snap = Snap::new(&field, opts.exact_bits);
+        let snap = Snap::new(&field.real_field(), opts.exact_bits);
         let f = a.coeffs().to_vec();
         let g = b.coeffs().to_vec();
-        let fs: Vec<F::Element> = f.iter().map(|c| snap.apply(c.clone())).collect();
-        let gs: Vec<F::Element> = g.iter().map(|c| snap.apply(c.clone())).collect();
-        let wf: Vec<F::Element> = wf.into_iter().map(|c| snap.apply(c)).collect();
-        let wg: Vec<F::Element> = wg.into_iter().map(|c| snap.apply(c)).collect();
+        let fs: Vec<F::Element> = f.iter().map(|c| field.snap(&snap, c.clone())).collect();
+        let gs: Vec<F::Element> = g.iter().map(|c| field.snap(&snap, c.clone())).collect();
+        let wf: Vec<F::Element> = wf.into_iter().map(|c| field.snap(&snap, c)).collect();
+        let wg: Vec<F::Element> = wg.into_iter().map(|c| field.snap(&snap, c)).collect();
         let m = f.len().saturating_sub(1);
         let n = g.len().saturating_sub(1);
-        let data2 =
-            weighted_norm2_squared(&field, &f, &wf) + weighted_norm2_squared(&field, &g, &wg);
-        let f2 = norm2_squared(&field, &f);
-        let g2 = norm2_squared(&field, &g);
+        let data2 = field.weighted_norm2(&f, &wf) + field.weighted_norm2(&g, &wg);
+        let f2 = field.norm2(&f);
+        let g2 = field.norm2(&g);
         let inv_w_max = wf
             .iter()
             .chain(&wg)
@@ -100,7 +99,7 @@ impl<F: RealField> GcdProblem<F> {
         let tol = self.opts.tolerance.max(self.floor);
         // unweighted absolute size of an allowed perturbation
         let eps_abs2 = (tol * tol) * self.data2 * self.inv_w_max * self.inv_w_max;
-        let mut sylv = Mgs::new(self.field.clone(), self.opts.exact_bits);
+        let mut sylv = LsqQr::new(self.field.clone(), self.opts.exact_bits);
         let mut columns = Vec::new();
         let mut attempts = Vec::new();
         let weighted = self.opts.weights != Weights::Normwise;
@@ -257,14 +256,14 @@ impl<F: RealField> GcdProblem<F> {
         &self,
         k: usize,
         columns: &mut Vec<(bool, usize)>,
-    ) -> (Mgs<F>, Magnitude) {
+    ) -> (LsqQr<F>, Magnitude) {
         let fl = &self.field;
         let (m, n) = (self.m, self.n);
         let rows = m + n - k + 1;
         let mut d: Vec<Option<F::Element>> = vec![None; rows];
         let mut lower = |r: usize, w: &F::Element| {
             let keep = match &d[r] {
-                Some(x) => fl.lt(w, x),
+                Some(x) => fl.real_lt(w, x),
                 None => true,
             };
             if keep {
@@ -285,14 +284,15 @@ impl<F: RealField> GcdProblem<F> {
             .into_iter()
             .map(|x| x.unwrap_or_else(|| fl.one()))
             .collect();
-        let mut qr = Mgs::new(fl.clone(), self.opts.exact_bits);
+        let mut qr = LsqQr::new(fl.clone(), self.opts.exact_bits);
         columns.clear();
-        let mut frob = fl.zero();
-        let mut push = |p: &[F::Element], shift: usize, is_f: bool, qr: &mut Mgs<F>| {
+        let real = fl.real_field();
+        let mut frob = real.zero();
+        let mut push = |p: &[F::Element], shift: usize, is_f: bool, qr: &mut LsqQr<F>| {
             let mut col = vec![fl.zero(); rows];
             for (j, c) in p.iter().enumerate() {
                 let t = fl.mul(c, &d[shift + j]);
-                fl.mul_add_assign(&mut frob, &t, &t);
+                fl.add_abs2(&mut frob, &t);
                 col[shift + j] = t;
             }
             qr.push(col);
@@ -304,14 +304,14 @@ impl<F: RealField> GcdProblem<F> {
         for i in 0..=(m - k) {
             push(&self.gs, i, false, &mut qr);
         }
-        (qr, fl.magnitude(&frob))
+        (qr, real.magnitude(&frob))
     }
 
     /// Adds the columns of `S_k` that `S_{k+1}` lacks (all of them at the first call).
     /// `columns` records which shift of which polynomial each QR column is.
     pub(super) fn extend_sylvester(
         &self,
-        qr: &mut Mgs<F>,
+        qr: &mut LsqQr<F>,
         columns: &mut Vec<(bool, usize)>,
         k: usize,
     ) {

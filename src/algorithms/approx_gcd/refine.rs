@@ -6,11 +6,11 @@
 
 use super::Weights;
 use super::problem::{Candidate, GcdProblem};
-use crate::algorithms::linalg::{Mgs, conv, dot, norm2_squared, weighted_norm2_squared};
-use crate::domain::{Magnitude, RealField};
+use crate::algorithms::linalg::{LsqField, LsqQr, conv, dot};
+use crate::domain::{Field, Magnitude, NumericRing, Ring};
 use crate::error::Result;
 
-impl<F: RealField> GcdProblem<F> {
+impl<F: LsqField> GcdProblem<F> {
     /// The candidate of degree `k` from the null vector `x` of `S_k`, refined.
     pub(super) fn candidate(
         &self,
@@ -62,22 +62,22 @@ impl<F: RealField> GcdProblem<F> {
         let sg: Vec<F::Element> = self.wg.iter().map(inv).collect();
         let mut scale = vec![fl.zero(); rows];
         for (i, a) in w.iter().enumerate() {
-            let a = fl.abs(a);
+            let a = fl.from_real(&fl.modulus(a));
             for (j, b) in sf.iter().enumerate() {
                 fl.mul_add_assign(&mut scale[i + j], &a, b);
             }
         }
         for (i, a) in v.iter().enumerate() {
-            let a = fl.abs(a);
+            let a = fl.from_real(&fl.modulus(a));
             for (j, b) in sg.iter().enumerate() {
                 fl.mul_add_assign(&mut scale[i + j], &a, b);
             }
         }
         let rw: Vec<F::Element> = scale
             .iter()
-            .map(|c| self.snap.apply(fl.try_inv(c).unwrap_or_else(|_| fl.one())))
+            .map(|c| fl.snap(&self.snap, fl.try_inv(c).unwrap_or_else(|_| fl.one())))
             .collect();
-        let mut qr = Mgs::new(fl.clone(), self.opts.exact_bits);
+        let mut qr = LsqQr::new(fl.clone(), self.opts.exact_bits);
         let weighted = |p: &[F::Element], i: usize| -> Vec<F::Element> {
             let mut col = vec![fl.zero(); rows];
             for (j, c) in p.iter().enumerate() {
@@ -104,7 +104,7 @@ impl<F: RealField> GcdProblem<F> {
     fn least_squares_u(&self, k: usize, v: &[F::Element], w: &[F::Element]) -> Vec<F::Element> {
         let fl = &self.field;
         let (m, n) = (self.m, self.n);
-        let mut qr = Mgs::new(fl.clone(), self.opts.exact_bits);
+        let mut qr = LsqQr::new(fl.clone(), self.opts.exact_bits);
         for i in 0..=k {
             let mut col = vec![fl.zero(); m + n + 2];
             for (j, vj) in v.iter().enumerate() {
@@ -124,10 +124,10 @@ impl<F: RealField> GcdProblem<F> {
         let fl = &self.field;
         let mut rhs = Vec::with_capacity(self.m + self.n + 2);
         for (c, w) in self.fs.iter().zip(&self.wf) {
-            rhs.push(self.snap.apply(fl.mul(c, w)));
+            rhs.push(fl.snap(&self.snap, fl.mul(c, w)));
         }
         for (c, w) in self.gs.iter().zip(&self.wg) {
-            rhs.push(self.snap.apply(fl.mul(c, w)));
+            rhs.push(fl.snap(&self.snap, fl.mul(c, w)));
         }
         rhs
     }
@@ -143,19 +143,20 @@ impl<F: RealField> GcdProblem<F> {
         let uv = conv(fl, u, v);
         let uw = conv(fl, u, w);
         let mut r = Vec::with_capacity(self.m + self.n + 2);
-        let mut rf = fl.zero();
-        let mut rg = fl.zero();
+        let real = fl.real_field();
+        let mut rf = real.zero();
+        let mut rg = real.zero();
         for j in 0..=self.m {
             let d = fl.mul(&fl.sub(&uv[j], &self.f[j]), &self.wf[j]);
-            fl.mul_add_assign(&mut rf, &d, &d);
+            fl.add_abs2(&mut rf, &d);
             r.push(d);
         }
         for j in 0..=self.n {
             let d = fl.mul(&fl.sub(&uw[j], &self.g[j]), &self.wg[j]);
-            fl.mul_add_assign(&mut rg, &d, &d);
+            fl.add_abs2(&mut rg, &d);
             r.push(d);
         }
-        (r, fl.magnitude(&rf), fl.magnitude(&rg))
+        (r, real.magnitude(&rf), real.magnitude(&rg))
     }
 
     fn gauss_newton(
@@ -167,10 +168,17 @@ impl<F: RealField> GcdProblem<F> {
         let fl = &self.field;
         let (m, n) = (self.m, self.n);
         let k = u.len() - 1;
-        // scaling equation rᵀu = 1 with r = u0/‖u0‖²
-        let uu = dot(fl, &u, &u);
-        let r: Vec<F::Element> = match fl.try_inv(&uu) {
-            Ok(inv) => u.iter().map(|c| fl.mul(c, &inv)).collect(),
+        // scaling equation rᵀu = 1 with r = conj(u0)/‖u0‖²
+        let real = fl.real_field();
+        let mut uu = real.zero();
+        for c in &u {
+            fl.add_abs2(&mut uu, c);
+        }
+        let r: Vec<F::Element> = match real.try_inv(&uu) {
+            Ok(inv) => {
+                let inv = fl.from_real(&inv);
+                u.iter().map(|c| fl.mul(&fl.conj(c), &inv)).collect()
+            }
             Err(_) => {
                 let mut e = vec![fl.zero(); k + 1];
                 e[k] = fl.one();
@@ -179,7 +187,7 @@ impl<F: RealField> GcdProblem<F> {
         };
         let (mut res, mut rf2, mut rg2) = self.residual(&u, &v, &w);
         let mut iterations = 0;
-        let mut last_qr: Option<Mgs<F>> = None;
+        let mut last_qr: Option<LsqQr<F>> = None;
         let mut stalls = 0;
         while iterations < self.opts.max_iterations {
             let cur = rf2 + rg2;
@@ -188,7 +196,7 @@ impl<F: RealField> GcdProblem<F> {
             }
             // Jacobian, weighted rows: [scaling; f rows; g rows]
             let rows = 1 + m + 1 + n + 1;
-            let mut qr = Mgs::new(fl.clone(), self.opts.exact_bits);
+            let mut qr = LsqQr::new(fl.clone(), self.opts.exact_bits);
             for i in 0..=k {
                 let mut col = vec![fl.zero(); rows];
                 col[0] = r[i].clone();
@@ -216,7 +224,7 @@ impl<F: RealField> GcdProblem<F> {
             }
             let mut rhs = Vec::with_capacity(rows);
             rhs.push(fl.sub(&dot(fl, &r, &u), &fl.one()));
-            rhs.extend(res.iter().map(|c| self.snap.apply(c.clone())));
+            rhs.extend(res.iter().map(|c| fl.snap(&self.snap, c.clone())));
             let (delta, _) = qr.solve(&rhs);
             last_qr = Some(qr);
             // damped step: halve until the residual decreases
@@ -227,7 +235,9 @@ impl<F: RealField> GcdProblem<F> {
                 let upd = |x: &[F::Element], off: usize| -> Vec<F::Element> {
                     x.iter()
                         .enumerate()
-                        .map(|(i, c)| self.snap.apply(fl.sub(c, &fl.mul(&step, &delta[off + i]))))
+                        .map(|(i, c)| {
+                            fl.snap(&self.snap, fl.sub(c, &fl.mul(&step, &delta[off + i])))
+                        })
                         .collect()
                 };
                 let nu = upd(&u, 0);
@@ -262,14 +272,14 @@ impl<F: RealField> GcdProblem<F> {
             }
         }
         let beta = (rf2 + rg2).div(self.data2).sqrt();
-        let wf2 = weighted_norm2_squared(fl, &self.f, &self.wf);
-        let wg2 = weighted_norm2_squared(fl, &self.g, &self.wg);
+        let wf2 = fl.weighted_norm2(&self.f, &self.wf);
+        let wg2 = fl.weighted_norm2(&self.g, &self.wg);
         let beta_f = rf2.div(wf2).sqrt();
         let beta_g = rg2.div(wg2).sqrt();
         let condition = match &last_qr {
             Some(qr) => {
                 let (s2, _) = qr.sigma_min(&self.snap);
-                let z2 = norm2_squared(fl, &u) + norm2_squared(fl, &v) + norm2_squared(fl, &w);
+                let z2 = fl.norm2(&u) + fl.norm2(&v) + fl.norm2(&w);
                 (self.data2.div(s2.mul_up(z2))).sqrt()
             }
             None => Magnitude::ONE,

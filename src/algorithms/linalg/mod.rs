@@ -5,6 +5,8 @@
 //! complete pivoting), condition estimates, and **one** Newton refinement of a simple root
 //! of a univariate polynomial ([`newton_simple_root`], [`refine_simple_root`]); and the
 //! least-squares line through measured points ([`fit_line`]) that the studies' rates use.
+//! Least squares over a complex field runs on the real form of its matrices ([`LsqField`],
+//! [`LsqQr`]).
 //!
 //! Everything runs unchanged over exact rationals, MPFR at any precision, f64 and (where the
 //! bound is [`Field`](crate::domain::Field)) the complex fields: pivot and stopping decisions
@@ -22,6 +24,7 @@ mod dense;
 mod line_fit;
 mod newton;
 mod qr;
+mod scalar;
 mod vector;
 
 pub use dense::{
@@ -33,6 +36,7 @@ pub use newton::{
     refine_simple_root,
 };
 pub use qr::{Mgs, Snap};
+pub use scalar::{LsqField, LsqQr, RealOf};
 pub use vector::{
     argmax, conv, dot, euclidean_norm, norm2_squared, normalise_max, weighted_norm2_squared,
 };

@@ -42,6 +42,7 @@
 //! ([`detect_structure`]), the pejorative-manifold fit ([`refine_structure`]) and the
 //! tolerance ladder that combines them ([`approx_squarefree`]).
 
+mod complex_noise;
 mod ladder;
 mod noise;
 mod refine;
@@ -51,6 +52,7 @@ mod request;
 mod scaling;
 mod structure;
 
+pub use complex_noise::squarefree_at_noise_complex;
 pub use ladder::approx_squarefree;
 pub use noise::{
     CHAIN_GROWTH_FACTORS, CandidateSource, NoiseOptions, NoiseSqf, NoisyStructure,
@@ -58,7 +60,9 @@ pub use noise::{
 };
 pub use refine::{PejorativeFit, refine_structure};
 pub use remainder::{RemainderDecomposition, remainder_decompositions};
-pub use report::{ladder_json, noise_json, noisy_structure_json, structure_json};
+pub use report::{
+    ladder_json, noise_answer_json, noise_json, noisy_structure_json, structure_json,
+};
 pub use request::{
     APPROX_SQF_FIELDS, EXACT_SQF_METHOD, ExactSquarefree, NoiseSource, approx_squarefree_of_exact,
     decimal_noise, exact_squarefree, noise_field, noise_precision, squarefree_at_noise_mpfr,
@@ -267,7 +271,10 @@ fn mpfr_precision<F: NumericRing>(field: &F, exact_bits: u32) -> u32 {
 /// every coefficient finite ([`crate::error::Error::NotRepresentable`] names the first one
 /// that is not) and degree at least 2 ([`crate::error::Error::InvalidInput`]: "`what` needs
 /// degree at least 2").
-fn finite_of_degree_two<F: RealField>(p: &DensePoly<F>, what: &str) -> crate::error::Result<usize> {
+fn finite_of_degree_two<F: NumericRing>(
+    p: &DensePoly<F>,
+    what: &str,
+) -> crate::error::Result<usize> {
     let field = p.ring();
     if let Some(c) = p.coeffs().iter().find(|c| field.magnitude(c).is_infinite()) {
         return Err(crate::error::Error::NotRepresentable(format!(

@@ -11,7 +11,9 @@ use super::{
     ApproxSqf, Centre, SqfOptions, approx_squarefree, finite_of_degree_two, refine_structure,
 };
 use crate::algorithms::approx_gcd::Weights;
-use crate::algorithms::linalg::{Mgs, Snap, conv, rounding_floor, weighted_norm2_squared};
+use crate::algorithms::linalg::{
+    LsqField, Mgs, Snap, conv, rounding_floor, weighted_norm2_squared,
+};
 use crate::domain::{F64Field, Magnitude, NumericRing, RealField};
 use crate::error::{Error, Result};
 use crate::poly::DensePoly;
@@ -108,6 +110,9 @@ pub enum CandidateSource {
     /// A group of close roots of one of the closest structures merged, or re-partitioned
     /// into two roots with the group's mean and variance (`repartitions`).
     Repartition,
+    /// A clustering of the data's roots (complex coefficients,
+    /// [`squarefree_at_noise_complex`](super::squarefree_at_noise_complex)).
+    Clusters,
     /// No multiple root: the data themselves (all roots simple, backward error 0).
     Simple,
 }
@@ -121,6 +126,7 @@ impl CandidateSource {
             CandidateSource::Ladder => "ladder".into(),
             CandidateSource::Split => "split".into(),
             CandidateSource::Repartition => "repartition".into(),
+            CandidateSource::Clusters => "clusters".into(),
             CandidateSource::Simple => "simple".into(),
         }
     }
@@ -129,12 +135,12 @@ impl CandidateSource {
 /// One multiplicity structure fitted to the data: the nearest polynomial with exactly that
 /// structure that Gauss–Newton reached, its roots and their conditioning.
 #[derive(Clone, Debug)]
-pub struct NoisyStructure<F: NumericRing> {
+pub struct NoisyStructure<F: LsqField> {
     /// Every distinct root's multiplicity, descending.
     pub structure: Vec<usize>,
     /// The distinct roots with their multiplicities (multiplicity descending, then by real
-    /// part), in the input's variable.
-    pub roots: Vec<(Centre<F>, usize)>,
+    /// part), in the input's variable; their parts are in the real field of `F`.
+    pub roots: Vec<(Centre<F::Real>, usize)>,
     /// The square-free factors `F_j` (monic), ascending `j`: the nearest polynomial is
     /// `leading · ∏ F_j^j`.
     pub factors: Vec<(DensePoly<F>, usize)>,
@@ -162,7 +168,7 @@ pub struct NoisyStructure<F: NumericRing> {
     pub source: CandidateSource,
 }
 
-impl<F: NumericRing> NoisyStructure<F> {
+impl<F: LsqField> NoisyStructure<F> {
     /// `Σ (m_i − 1)`: how far the structure is from all roots simple (the codimension of
     /// its pejorative manifold).
     pub fn excess(&self) -> usize {
@@ -172,7 +178,7 @@ impl<F: NumericRing> NoisyStructure<F> {
 
 /// The answer of [`squarefree_at_noise`].
 #[derive(Clone, Debug)]
-pub struct NoiseSqf<F: NumericRing> {
+pub struct NoiseSqf<F: LsqField> {
     /// The noise level θ of the options.
     pub noise: Magnitude,
     /// The polynomial the backward errors refer to: the input made monic, `p/lc(p)`.
@@ -431,7 +437,10 @@ pub const BACKWARD_ERROR_TIE: f64 = 1e-2;
 /// roots, i.e. largest excess); among those the smallest backward error, backward errors
 /// within [`BACKWARD_ERROR_TIE`] of each other counting as equal; among equal ones the
 /// smallest condition number. `None` when no multiple structure lies within `accept`.
-fn best_within<F: RealField>(fits: &[NoisyStructure<F>], accept: Magnitude) -> Option<usize> {
+pub(super) fn best_within<F: LsqField>(
+    fits: &[NoisyStructure<F>],
+    accept: Magnitude,
+) -> Option<usize> {
     let inside = |f: &&NoisyStructure<F>| f.backward_error <= accept && f.excess() > 0;
     let excess = fits.iter().filter(inside).map(|f| f.excess()).max()?;
     let lowest = fits

@@ -5,9 +5,9 @@
 
 use super::Centre;
 use crate::algorithms::approx_gcd::Weights;
-use crate::algorithms::linalg::{Mgs, Snap, conv, norm2_squared, weighted_norm2_squared};
+use crate::algorithms::linalg::{LsqField, LsqQr, Snap, conv};
 use crate::algorithms::roots::{RootOptions, roots_exact_with};
-use crate::domain::{Magnitude, NumericRing, RealField};
+use crate::domain::{Magnitude, NumericRing, RealField, Ring};
 use crate::error::{Error, Result};
 use crate::poly::DensePoly;
 use rug::Rational;
@@ -107,7 +107,9 @@ pub(super) fn factor_roots<F: RealField>(f: &DensePoly<F>) -> Result<Vec<Centre<
 ///
 /// # Algorithm
 /// Zeng's MultRoot step II, parametrised by the square-free factors instead of the roots so
-/// that it stays in the real field (complex conjugate roots need no complex arithmetic):
+/// that it stays in the field of the coefficients (complex conjugate roots of a real
+/// polynomial need no complex arithmetic; over a complex field the least squares run on the
+/// real form, [`LsqQr`]):
 /// minimise `‖W(∏F_j^j − P)‖₂` over the non-leading coefficients of the monic `F_j` by
 /// damped Gauss–Newton. The Jacobian column of coefficient `i` of `F_j` is
 /// `x^i · j·F_j^(j−1)·∏_{l≠j} F_l^l`; it has full rank exactly when the `F_j` are square-free
@@ -135,7 +137,7 @@ pub(super) fn factor_roots<F: RealField>(f: &DensePoly<F>) -> Result<Vec<Centre<
 /// assert!((triple.coeff(0) + 1.0).abs() < 1e-8);
 /// assert!(fit.backward_error.to_f64() < 2e-10);
 /// ```
-pub fn refine_structure<F: RealField>(
+pub fn refine_structure<F: LsqField>(
     p: &DensePoly<F>,
     init: &[(DensePoly<F>, usize)],
     weights: Weights,
@@ -152,7 +154,7 @@ pub fn refine_structure<F: RealField>(
         }
     };
     let target = p.monic()?;
-    let snap = Snap::new(&field, exact_bits);
+    let snap = Snap::new(&field.real_field(), exact_bits);
     let mut factors: Vec<(Vec<F::Element>, usize)> = Vec::new();
     for (f, j) in init {
         if *j == 0 {
@@ -165,7 +167,7 @@ pub fn refine_structure<F: RealField>(
                 f.monic()?
                     .into_coeffs()
                     .into_iter()
-                    .map(|c| snap.apply(c))
+                    .map(|c| field.snap(&snap, c))
                     .collect(),
                 *j,
             )),
@@ -181,29 +183,30 @@ pub fn refine_structure<F: RealField>(
     let w: Vec<F::Element> = weights
         .of(&field, target.coeffs())
         .into_iter()
-        .map(|c| snap.apply(c))
+        .map(|c| field.snap(&snap, c))
         .collect();
-    let data2 = weighted_norm2_squared(&field, target.coeffs(), &w);
+    let data2 = field.weighted_norm2(target.coeffs(), &w);
+    let real = field.real_field();
     let pc = target.coeffs().to_vec();
     let residual = |fs: &[(Vec<F::Element>, usize)]| -> (Vec<F::Element>, Magnitude) {
         let g = product(&field, fs);
         let mut r = Vec::with_capacity(n);
-        let mut acc = field.zero();
+        let mut acc = real.zero();
         for i in 0..n {
             let d = field.mul(&field.sub(&pc[i], &g[i]), &w[i]);
-            field.mul_add_assign(&mut acc, &d, &d);
+            field.add_abs2(&mut acc, &d);
             r.push(d);
         }
-        (r, field.magnitude(&acc))
+        (r, real.magnitude(&acc))
     };
     let (mut res, mut r2) = residual(&factors);
     let mut iterations = 0;
     let mut stalls = 0;
-    let mut last_qr: Option<Mgs<F>> = None;
+    let mut last_qr: Option<LsqQr<F>> = None;
     let half = field.from_rational(&Rational::from((1, 2)));
     while iterations < max_iterations && !r2.is_zero() {
         let qr = jacobian(&field, &factors, &w, n, exact_bits);
-        let rhs: Vec<F::Element> = res.iter().map(|c| snap.apply(c.clone())).collect();
+        let rhs: Vec<F::Element> = res.iter().map(|c| field.snap(&snap, c.clone())).collect();
         let (delta, _) = qr.solve(&rhs);
         last_qr = Some(qr);
         let mut step = field.one();
@@ -215,7 +218,7 @@ pub fn refine_structure<F: RealField>(
                 let d = c.len() - 1;
                 for ci in c.iter_mut().take(d) {
                     let t = field.mul(&step, &delta[pos]);
-                    *ci = snap.apply(field.add(ci, &t));
+                    *ci = field.snap(&snap, field.add(ci, &t));
                     pos += 1;
                 }
             }
@@ -248,7 +251,7 @@ pub fn refine_structure<F: RealField>(
     let (s2, _) = qr.sigma_min(&snap);
     let fnorm2 = factors
         .iter()
-        .map(|(c, _)| norm2_squared(&field, c))
+        .map(|(c, _)| field.norm2(c))
         .fold(Magnitude::ZERO, |a, b| a + b);
     let condition_absolute = Magnitude::ONE.div(s2).sqrt();
     let condition = (data2.div(s2.mul_up(fnorm2))).sqrt();
@@ -267,7 +270,7 @@ pub fn refine_structure<F: RealField>(
 }
 
 /// `∏ F_j^j` as a coefficient vector.
-fn product<F: RealField>(field: &F, fs: &[(Vec<F::Element>, usize)]) -> Vec<F::Element> {
+fn product<F: LsqField>(field: &F, fs: &[(Vec<F::Element>, usize)]) -> Vec<F::Element> {
     let mut g = vec![field.one()];
     for (c, j) in fs {
         for _ in 0..*j {
@@ -278,14 +281,14 @@ fn product<F: RealField>(field: &F, fs: &[(Vec<F::Element>, usize)]) -> Vec<F::E
 }
 
 /// The QR of the weighted Jacobian of `F ↦ ∏F_j^j` (rows: coefficients 0..n−1).
-fn jacobian<F: RealField>(
+fn jacobian<F: LsqField>(
     field: &F,
     fs: &[(Vec<F::Element>, usize)],
     w: &[F::Element],
     n: usize,
     exact_bits: u32,
-) -> Mgs<F> {
-    let mut qr = Mgs::new(field.clone(), exact_bits);
+) -> LsqQr<F> {
+    let mut qr = LsqQr::new(field.clone(), exact_bits);
     for (idx, (c, j)) in fs.iter().enumerate() {
         // H_j = j·F_j^(j−1)·∏_{l≠j} F_l^l
         let mut h = vec![field.from_i64(*j as i64)];

@@ -3,6 +3,7 @@
 //! may leave the f64 range are strings, field elements as their field encodes them.
 
 use super::{ApproxSqf, Centre, NoiseSource, NoiseSqf, NoisyStructure, SqfStructure};
+use crate::algorithms::linalg::LsqField;
 use crate::domain::RealField;
 use crate::encode::json::{self, JsonField};
 use crate::encode::number::measure;
@@ -72,15 +73,20 @@ pub fn ladder_json<F: RealField + JsonField>(ladder: &ApproxSqf<F>, var: &str) -
 /// `factors`, `leading`, `backward_error`, `condition` (relative, structure-preserving),
 /// `condition_absolute`, `attainable_digits` (a decimal string, two places), `iterations`,
 /// `source`.
-pub fn noisy_structure_json<F: RealField + JsonField>(s: &NoisyStructure<F>, var: &str) -> Value {
+pub fn noisy_structure_json<F>(s: &NoisyStructure<F>, var: &str) -> Value
+where
+    F: LsqField + JsonField,
+    F::Real: JsonField,
+{
     let field = s.factors.first().map(|(f, _)| f.ring().clone());
     let roots: Vec<Value> = s
         .roots
         .iter()
         .filter_map(|(z, m)| {
-            field
-                .as_ref()
-                .map(|f| json!({"re": f.encode(&z.re), "im": f.encode(&z.im), "multiplicity": m}))
+            field.as_ref().map(|f| {
+                let r = f.real_field();
+                json!({"re": r.encode(&z.re), "im": r.encode(&z.im), "multiplicity": m})
+            })
         })
         .collect();
     let factors: Vec<Value> = s
@@ -112,6 +118,18 @@ pub fn noise_json<F: RealField + JsonField>(
     source: NoiseSource,
     var: &str,
 ) -> Value {
+    let mut v = noise_answer_json(a, source, var);
+    v["ladder"] = json!(a.ladder.as_ref().map(|l| ladder_json(l, var)));
+    v
+}
+
+/// [`noise_json`] over any least-squares field, complex ones included, without the
+/// tolerance ladder (`ladder` is `null`; the ladder is computed over the real fields only).
+pub fn noise_answer_json<F>(a: &NoiseSqf<F>, source: NoiseSource, var: &str) -> Value
+where
+    F: LsqField + JsonField,
+    F::Real: JsonField,
+{
     let degree = a.working.degree().unwrap_or(0);
     json!({
         "var": var,
@@ -126,6 +144,6 @@ pub fn noise_json<F: RealField + JsonField>(
         "answer": noisy_structure_json(&a.answer, var),
         "also_within_noise": a.also_within_noise,
         "alternatives": a.alternatives.iter().map(|s| noisy_structure_json(s, var)).collect::<Vec<_>>(),
-        "ladder": a.ladder.as_ref().map(|l| ladder_json(l, var)),
+        "ladder": null,
     })
 }

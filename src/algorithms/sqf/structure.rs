@@ -6,6 +6,7 @@
 use super::mpfr_precision;
 use super::refine::factor_roots;
 use crate::algorithms::approx_gcd::{ApproxGcdOptions, Weights, approx_gcd, approx_gcd_of_degree};
+use crate::algorithms::linalg::LsqField;
 use crate::domain::{Magnitude, RealField};
 use crate::error::{Error, Result};
 use crate::poly::DensePoly;
@@ -185,7 +186,7 @@ fn gcd_chain_structure<F: RealField>(
 /// structure.sort();
 /// assert_eq!(structure, vec![2, 3]);
 /// ```
-pub fn identify_multiplicities<F: RealField>(
+pub fn identify_multiplicities<F: LsqField>(
     p: &DensePoly<F>,
     noise: Magnitude,
     growth: f64,
