@@ -230,9 +230,105 @@ fn noise_level_bad_input() {
         ],
         vec!["sqf", "x - 1", "--approx", "--noise", "1e-9"],
         vec!["sqf", "(x - 1)^2", "--approx", "--noise", "lots"],
+        // over a complex field only the structure at a noise level runs
+        vec!["sqf", "(x - I)^2", "--field", "complex-f64"],
+        vec!["sqf", "(x - I)^2", "--approx", "--field", "complex-f64"],
+        vec![
+            "sqf",
+            "(x - I)^2",
+            "--approx",
+            "--noise",
+            "1e-9",
+            "--field",
+            "complex-f64",
+            "--no-scale",
+        ],
     ] {
         let out = hensel().args(&args).output().unwrap();
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         assert!(!out.stderr.is_empty(), "{args:?}");
     }
+}
+
+/// Complex coefficients from the command line: `I` is the imaginary unit over the complex
+/// fields. The structure of `(x − i)³(x − 2 + i)²` with its coefficients perturbed by
+/// about 1e-12 is found at the noise level 1e-10 with its roots, in JSON and in the text;
+/// the approximate GCD of two complex polynomials with a close common root is that root.
+#[test]
+fn complex_coefficients_from_the_command_line() {
+    // (x − i)³(x − 2 + i)², then 1e-12·(1 + i)·x² added
+    let p = "(x - I)^3*(x - 2 + I)^2 + (1 + I)/10^12*x^2";
+    let v = json_of(&[
+        "sqf",
+        p,
+        "--approx",
+        "--noise",
+        "1e-10",
+        "--field",
+        "complex-mpfr:128",
+        "--json",
+    ]);
+    assert_eq!(v["field"], "complex-mpfr:128");
+    assert_eq!(v["answer"]["structure"], serde_json::json!([3, 2]));
+    assert!(v["ladder"].is_null());
+    let roots = v["answer"]["roots"].as_array().unwrap();
+    let at = |k: usize| -> (f64, f64) {
+        let part = |key: &str| -> f64 {
+            let x = &roots[k][key];
+            x.as_str()
+                .map(|t| t.parse().unwrap())
+                .or_else(|| x.as_f64())
+                .unwrap()
+        };
+        (part("re"), part("im"))
+    };
+    let (re, im) = at(0);
+    assert_eq!(roots[0]["multiplicity"], 3);
+    assert!(re.abs() < 1e-6 && (im - 1.0).abs() < 1e-6, "{re} {im}");
+    let (re, im) = at(1);
+    assert!(
+        (re - 2.0).abs() < 1e-6 && (im + 1.0).abs() < 1e-6,
+        "{re} {im}"
+    );
+    let out = hensel()
+        .args([
+            "sqf",
+            p,
+            "--approx",
+            "--noise",
+            "1e-10",
+            "--field",
+            "complex-f64",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("structure [3, 2]"), "{text}");
+    assert!(
+        text.contains("(multiplicity 3)") && text.contains("*I"),
+        "{text}"
+    );
+    // the approximate GCD: (x − i − 1e-9) and (x − i) share a root within 1e-6
+    let g = json_of(&[
+        "gcd",
+        "(x - I - 1/10^9)*(x - 2)",
+        "(x - I)*(x + 3*I)",
+        "--tol",
+        "1e-6",
+        "--field",
+        "complex-f64",
+        "--json",
+    ]);
+    assert_eq!(g["degree"], 1);
+    let c0 = &g["gcd"]["terms"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|t| t["exp"] == serde_json::json!([0]))
+        .unwrap()["coeff"];
+    let im = c0["im"]
+        .as_f64()
+        .or_else(|| c0["im"].as_str().map(|t| t.parse().unwrap()));
+    assert!((im.unwrap() + 1.0).abs() < 1e-8, "{c0}");
 }

@@ -371,6 +371,33 @@ fn cases(report_dir: &Path) -> Vec<(&'static str, Vec<String>)> {
                 "--json",
             ]),
         ),
+        // complex coefficients (`I` the imaginary unit in the complex fields)
+        (
+            "gcd",
+            s(&[
+                "gcd",
+                "(x - I)*(x - 2) + 1/10^9*x",
+                "(x - I)*(x + 3*I)",
+                "--tol",
+                "1e-6",
+                "--field",
+                "complex-mpfr:96",
+                "--json",
+            ]),
+        ),
+        (
+            "sqf",
+            s(&[
+                "sqf",
+                "(x - I)^3*(x + 1/2)^2 + 1/10^12*x",
+                "--approx",
+                "--noise",
+                "1e-10",
+                "--field",
+                "complex-f64",
+                "--json",
+            ]),
+        ),
         ("roots", s(&["roots", "x^3 - 2", "--json"])),
         ("roots", s(&["roots", "x^4 + 1", "--f64", "--json"])),
         // a cluster f64 cannot split: the output names isolating_precision_bits

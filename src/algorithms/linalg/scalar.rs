@@ -40,6 +40,9 @@ pub trait LsqField: ConvertExact {
     fn real_field(&self) -> Self::Real;
     /// True for a complex field.
     fn is_complex(&self) -> bool;
+    /// The real and imaginary parts (`(x, 0)` over a real field, exactly as `x` is, balls
+    /// included).
+    fn parts(&self, x: &Self::Element) -> (RealOf<Self>, RealOf<Self>);
     /// `|x|²`, in the real field.
     fn abs2(&self, x: &Self::Element) -> RealOf<Self>;
     /// `acc += |x|²` (over a real field one fused `x·x`).
@@ -92,6 +95,9 @@ impl<F: RealField> LsqField for F {
     }
     fn is_complex(&self) -> bool {
         false
+    }
+    fn parts(&self, x: &F::Element) -> (F::Element, F::Element) {
+        (x.clone(), self.zero())
     }
     fn abs2(&self, x: &F::Element) -> F::Element {
         self.mul(x, x)
@@ -155,6 +161,9 @@ macro_rules! complex_lsq_field {
             }
             fn is_complex(&self) -> bool {
                 true
+            }
+            fn parts(&self, x: &Self::Element) -> (RealOf<Self>, RealOf<Self>) {
+                (self.re(x), self.im(x))
             }
             fn abs2(&self, x: &Self::Element) -> RealOf<Self> {
                 let r = ComplexField::real_field(self);

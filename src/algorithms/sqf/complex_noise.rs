@@ -7,23 +7,21 @@
 #![allow(clippy::type_complexity)]
 
 use super::noise::{
-    CHAIN_GROWTH_FACTORS, CandidateSource, NoiseOptions, NoiseSqf, NoisyStructure, best_within,
+    COARSE_MARGIN, CandidateSource, NEIGHBOUR_SEEDS, NEIGHBOUR_WORK, NoiseOptions, NoiseSqf,
+    NoisyStructure, SEED_MAX_BACKWARD_ERROR, best_within, gcd_candidates,
 };
-use super::refine::{PejorativeFit, refine_structure};
-use super::structure::identify_multiplicities;
+use super::refine::{PejorativeFit, exact_parts, refine_structure, roots_of_factors};
 use super::{Centre, finite_of_degree_two};
-use crate::algorithms::linalg::{LsqField, LsqQr, Snap, conv, rounding_floor};
+use crate::algorithms::linalg::{LsqField, LsqQr, RealOf, Snap, conv, rounding_floor};
 use crate::algorithms::roots::{RootOptions, roots_exact_complex_with};
-use crate::domain::{Magnitude, NumericRing, RationalField, RealField, Ring};
+use crate::domain::{ComplexF64Field, ConvertExact, Magnitude, NumericRing, RealField, Ring};
 use crate::error::{Error, Result};
 use crate::poly::DensePoly;
+use num_complex::Complex64;
 use rug::Complex;
 
-/// A level of the roots' single-linkage tree is proposed as a clustering when the next merge
-/// distance is at least this factor above the last one merged (a gap in the distances).
-const CLUSTER_GAP: f64 = 2.0;
-
-/// The most clusterings proposed, largest gaps first.
+/// The most clusterings proposed: the levels of the roots' single-linkage tree with the
+/// largest gaps (the next merge distance over the last one merged).
 const MAX_CLUSTERINGS: usize = 12;
 
 /// The decimal digits to which the roots of the data are computed for clustering.
@@ -33,13 +31,19 @@ const CLUSTER_DIGITS: u32 = 8;
 ///
 /// # Algorithm
 /// Candidates: Zeng's multiplicity identification over the complex field
-/// ([`identify_multiplicities`], the GCD chain with its rank decisions against θ) with each
-/// growth factor of [`CHAIN_GROWTH_FACTORS`]; and the **clusterings of the roots**: the roots
+/// ([`identify_multiplicities`](super::identify_multiplicities), the GCD chain with its rank
+/// decisions against θ) with each growth factor of
+/// [`CHAIN_GROWTH_FACTORS`](super::CHAIN_GROWTH_FACTORS) and the residue method on one θ-GCD
+/// of `(p, p')` ([`detect_structure`](super::detect_structure)), in complex f64 when θ is far
+/// above its rounding; and the **clusterings of the roots**: the roots
 /// of `p` (certified, [`roots_exact_complex_with`]; an unresolved cluster counts with its
-/// multiplicity) joined by single linkage in the distance `|z − w|/max(1, |z|, |w|)`, every
-/// level of the tree followed by a gap (the next merge at least [`CLUSTER_GAP`] times
-/// farther) giving one structure, each cluster a root of its size at its mean — up to
-/// [`MAX_CLUSTERINGS`] levels, largest gaps first. Each candidate is fitted by Gauss–Newton
+/// multiplicity) joined by single linkage in the distance `|z − w|/max(1, |z|, |w|)`; the
+/// [`MAX_CLUSTERINGS`] levels of the tree followed by the largest gaps (the next merge
+/// distance over the last one) each give one structure, their clusters corrected by Lloyd's
+/// reassignment to the nearest mean, each cluster a root of its size at its mean; then the **neighbours** of the closest structures, best first
+/// (one unit of multiplicity moved to a root from one of its three nearest roots, or the
+/// two merged), as multiple as the best structure within θ, within the same work bound as
+/// over the reals. Each candidate is fitted by Gauss–Newton
 /// on its pejorative manifold ([`refine_structure`], complex least squares in real form),
 /// the leading coefficient refitted as a free complex scalar, and judged by its backward
 /// error; the answer is chosen as over the reals (largest excess within θ, ties by
@@ -106,11 +110,21 @@ pub fn squarefree_at_noise_complex<K: LsqField>(
         }
         Ok(())
     };
-    for growth in CHAIN_GROWTH_FACTORS {
-        if let Some(init) =
-            identify_multiplicities(&target, accept, growth, opts.weights, opts.exact_bits)?
-        {
-            consider(&init, CandidateSource::GcdChain { growth }, &mut fits)?;
+    // the GCD chains and the residues decide numerical ranks against θ: in complex f64 when
+    // θ is far above its rounding (only the fits in the working field), in the working field
+    // when f64 is not accurate enough or when nothing multiple came out within θ
+    let coarse = coarse_complex_copy(&target, accept);
+    let from_coarse = coarse.is_some();
+    match &coarse {
+        Some(p64) => {
+            for (init, source) in gcd_candidates(p64, accept, opts)? {
+                consider(&factors_in(&field, &init)?, source, &mut fits)?;
+            }
+        }
+        None => {
+            for (init, source) in gcd_candidates(&target, accept, opts)? {
+                consider(&init, source, &mut fits)?;
+            }
         }
     }
     let points = data_roots(&target)?;
@@ -118,12 +132,62 @@ pub fn squarefree_at_noise_complex<K: LsqField>(
         let init = factors_of_clusters(&field, &clusters)?;
         consider(&init, CandidateSource::Clusters, &mut fits)?;
     }
+    if from_coarse
+        && !fits
+            .iter()
+            .any(|f| f.backward_error <= accept && f.excess() > 0)
+    {
+        for (init, source) in gcd_candidates(&target, accept, opts)? {
+            consider(&init, source, &mut fits)?;
+        }
+    }
     let by_error = |a: &NoisyStructure<K>, b: &NoisyStructure<K>| {
         a.backward_error
             .partial_cmp(&b.backward_error)
             .unwrap_or(std::cmp::Ordering::Equal)
     };
     fits.sort_by(by_error);
+    // the neighbours of the most multiple structures fitted: a root given to the wrong one
+    // of two nearby clusters ([7, 7, 4, 2] for [8, 6, 4, 2]) or two clusters that are one;
+    // closest seed first, only proposals as multiple as the best structure within θ
+    let mut seeded: Vec<Vec<usize>> = Vec::new();
+    let mut fitted = 0;
+    let max_neighbours = NEIGHBOUR_WORK / ((n + 1) * (n + 1));
+    'seeds: while seeded.len() < NEIGHBOUR_SEEDS {
+        let least = fits
+            .iter()
+            .filter(|f| f.backward_error <= accept)
+            .map(|f| f.excess())
+            .max()
+            .unwrap_or(0)
+            .max(1);
+        let Some(seed) = fits
+            .iter()
+            .filter(|f| {
+                f.excess() >= least
+                    && f.backward_error < Magnitude::from_f64(SEED_MAX_BACKWARD_ERROR)
+                    && !seeded.contains(&f.structure)
+            })
+            .min_by(|a, b| by_error(a, b))
+        else {
+            break;
+        };
+        seeded.push(seed.structure.clone());
+        let centres = centres_of(&field, &seed.roots)?;
+        for proposal in transfers_and_merges(&centres) {
+            let excess: usize = proposal.iter().map(|(_, m)| m - 1).sum();
+            if excess < least {
+                continue;
+            }
+            if fitted >= max_neighbours {
+                break 'seeds;
+            }
+            fitted += 1;
+            let init = factors_of_clusters(&field, &proposal)?;
+            consider(&init, CandidateSource::Transfer, &mut fits)?;
+        }
+        fits.sort_by(by_error);
+    }
     let answer = match best_within(&fits, accept) {
         Some(i) => fits.remove(i),
         None => {
@@ -167,22 +231,55 @@ fn root_bits<K: NumericRing>(field: &K) -> u32 {
     field.precision_bits().unwrap_or(256).max(64)
 }
 
-/// The exact real and imaginary parts of `p` as two polynomials over Q.
-fn exact_parts<K: LsqField>(
+/// `p` in complex f64 when numerical rank decisions against `accept` lose nothing there (as
+/// [`coarse_copy`](super::noise) over the reals): the field is more precise than f64,
+/// `accept ≥ COARSE_MARGIN·(n + 1)·2⁻⁵³` and every nonzero part of a coefficient is a normal
+/// f64. `None` otherwise.
+fn coarse_complex_copy<K: LsqField>(
     p: &DensePoly<K>,
-) -> Result<(DensePoly<RationalField>, DensePoly<RationalField>)> {
+    accept: Magnitude,
+) -> Option<DensePoly<ComplexF64Field>> {
     let field = p.ring();
-    let mut re = Vec::with_capacity(p.coeffs().len());
-    let mut im = Vec::with_capacity(p.coeffs().len());
-    for c in p.coeffs() {
-        let (a, b) = field.to_rational_parts(c)?;
-        re.push(a);
-        im.push(b);
+    let real = field.real_field();
+    let n = p.degree().unwrap_or(0);
+    if field.precision_bits().is_some_and(|b| b <= 53) {
+        return None;
     }
-    Ok((
-        DensePoly::new(RationalField, re),
-        DensePoly::new(RationalField, im),
-    ))
+    let u53 = ComplexF64Field.unit_roundoff();
+    if accept < u53 * Magnitude::from_f64(COARSE_MARGIN * (n + 1) as f64) {
+        return None;
+    }
+    let mut c = Vec::with_capacity(n + 1);
+    for a in p.coeffs() {
+        let (re, im) = field.parts(a);
+        let part = |x: &RealOf<K>| -> Option<f64> {
+            let v = real.to_f64(x);
+            let zero = real.sign(x) == 0;
+            (v.is_finite() && (zero || (1e-280..=1e280).contains(&v.abs()))).then_some(v)
+        };
+        c.push(Complex64::new(part(&re)?, part(&im)?));
+    }
+    Some(DensePoly::new(ComplexF64Field, c))
+}
+
+/// Initial factors found in complex f64, in the working field.
+fn factors_in<K: LsqField>(
+    field: &K,
+    init: &[(DensePoly<ComplexF64Field>, usize)],
+) -> Result<Vec<(DensePoly<K>, usize)>> {
+    init.iter()
+        .map(|(f, m)| {
+            let c = f
+                .coeffs()
+                .iter()
+                .map(|z| {
+                    let (re, im) = ComplexF64Field.to_rational_parts(z)?;
+                    field.from_rational_parts(&re, &im)
+                })
+                .collect::<Result<Vec<_>>>()?;
+            Ok((DensePoly::new(field.clone(), c), *m))
+        })
+        .collect()
 }
 
 /// The roots of `p` (every root counted with its multiplicity), to [`CLUSTER_DIGITS`]
@@ -231,23 +328,23 @@ fn clusterings(points: &[Complex]) -> Vec<Vec<(Complex, usize)>> {
             merges.push((d, i, j));
         }
     }
-    // the levels followed by a gap: after `k` merges, when merge k + 1 is CLUSTER_GAP times
-    // farther than merge k (the last level, everything merged, needs no gap)
+    // the levels after `k < count − 1` merges, ranked by the gap to merge k + 1; the last
+    // level (everything merged: one root of multiplicity n) is always proposed, last
     let mut levels: Vec<(f64, usize)> = Vec::new();
-    for k in 1..=merges.len() {
-        let here = merges[k - 1].0;
-        let gap = match merges.get(k) {
-            Some(next) if here > 0.0 => next.0 / here,
-            Some(next) if next.0 > 0.0 => f64::INFINITY,
-            Some(_) => continue,
-            None => f64::INFINITY,
+    for k in 1..merges.len() {
+        let (here, next) = (merges[k - 1].0, merges[k].0);
+        let gap = if here > 0.0 {
+            next / here
+        } else if next > 0.0 {
+            f64::INFINITY
+        } else {
+            continue;
         };
-        if gap >= CLUSTER_GAP {
-            levels.push((gap, k));
-        }
+        levels.push((gap, k));
     }
     levels.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
-    levels.truncate(MAX_CLUSTERINGS);
+    levels.truncate(MAX_CLUSTERINGS - 1);
+    levels.push((0.0, merges.len()));
     levels
         .into_iter()
         .map(|(_, k)| {
@@ -255,9 +352,11 @@ fn clusterings(points: &[Complex]) -> Vec<Vec<(Complex, usize)>> {
             for &(_, i, j) in &merges[..k] {
                 sets.union(i, j);
             }
+            let mut label: Vec<usize> = (0..count).map(|i| sets.find(i)).collect();
+            lloyd(&xy, &mut label);
             let mut groups: std::collections::BTreeMap<usize, Vec<usize>> = Default::default();
-            for i in 0..count {
-                groups.entry(sets.find(i)).or_default().push(i);
+            for (i, l) in label.iter().enumerate() {
+                groups.entry(*l).or_default().push(i);
             }
             groups
                 .into_values()
@@ -272,6 +371,123 @@ fn clusterings(points: &[Complex]) -> Vec<Vec<(Complex, usize)>> {
                 .collect()
         })
         .collect()
+}
+
+/// At most this many reassignment rounds in [`lloyd`].
+const LLOYD_ROUNDS: usize = 10;
+
+/// Lloyd's reassignment of a clustering of the points `xy` (labels, one per point): each
+/// point to the cluster with the nearest mean, means recomputed, until nothing moves (at
+/// most [`LLOYD_ROUNDS`] rounds; a cluster that would become empty keeps its points). Single
+/// linkage chains: a point of one cluster that lies closest to a point of another one is
+/// joined to it; by the means it comes back.
+fn lloyd(xy: &[(f64, f64)], label: &mut [usize]) {
+    for _ in 0..LLOYD_ROUNDS {
+        let mut sums: std::collections::BTreeMap<usize, (f64, f64, usize)> = Default::default();
+        for (p, l) in xy.iter().zip(label.iter()) {
+            let e = sums.entry(*l).or_insert((0.0, 0.0, 0));
+            e.0 += p.0;
+            e.1 += p.1;
+            e.2 += 1;
+        }
+        let means: Vec<(usize, f64, f64)> = sums
+            .iter()
+            .map(|(l, (x, y, c))| (*l, x / *c as f64, y / *c as f64))
+            .collect();
+        let mut sizes: std::collections::BTreeMap<usize, usize> =
+            sums.iter().map(|(l, v)| (*l, v.2)).collect();
+        let mut moved = false;
+        for (i, p) in xy.iter().enumerate() {
+            let best = means
+                .iter()
+                .min_by(|a, b| {
+                    let da = (p.0 - a.1).hypot(p.1 - a.2);
+                    let db = (p.0 - b.1).hypot(p.1 - b.2);
+                    da.total_cmp(&db)
+                })
+                .map(|m| m.0);
+            if let Some(b) = best
+                && b != label[i]
+                && sizes[&label[i]] > 1
+            {
+                *sizes.entry(label[i]).or_default() -= 1;
+                *sizes.entry(b).or_default() += 1;
+                label[i] = b;
+                moved = true;
+            }
+        }
+        if !moved {
+            break;
+        }
+    }
+}
+
+/// How many nearest other roots each root exchanges multiplicity with, or merges with, in
+/// [`transfers_and_merges`].
+const NEAREST: usize = 3;
+
+/// The centres of a fitted structure's roots as MPC numbers (at the field's precision).
+fn centres_of<K: LsqField>(
+    field: &K,
+    roots: &[(Centre<K::Real>, usize)],
+) -> Result<Vec<(Complex, usize)>> {
+    let real = field.real_field();
+    let bits = root_bits(field);
+    roots
+        .iter()
+        .map(|(z, m)| {
+            let re = real.to_rational(&z.re)?;
+            let im = real.to_rational(&z.im)?;
+            Ok((Complex::with_val(bits, (&re, &im)), *m))
+        })
+        .collect()
+}
+
+/// The neighbours of a structure with the distinct roots `roots`: for each root and each of
+/// its [`NEAREST`] nearest other roots, one unit of multiplicity moved from the other root
+/// to it (the centres kept), and the two merged into one root at their weighted mean.
+fn transfers_and_merges(roots: &[(Complex, usize)]) -> Vec<Vec<(Complex, usize)>> {
+    let count = roots.len();
+    let xy: Vec<(f64, f64)> = roots
+        .iter()
+        .map(|(z, _)| (z.real().to_f64(), z.imag().to_f64()))
+        .collect();
+    let mut out = Vec::new();
+    let mut merged: Vec<(usize, usize)> = Vec::new();
+    for i in 0..count {
+        let mut others: Vec<(f64, usize)> = (0..count)
+            .filter(|&j| j != i)
+            .map(|j| ((xy[i].0 - xy[j].0).hypot(xy[i].1 - xy[j].1), j))
+            .collect();
+        others.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for &(_, j) in others.iter().take(NEAREST) {
+            if roots[j].1 >= 2 {
+                let mut moved = roots.to_vec();
+                moved[i].1 += 1;
+                moved[j].1 -= 1;
+                out.push(moved);
+            }
+            let pair = (i.min(j), i.max(j));
+            if !merged.contains(&pair) {
+                merged.push(pair);
+                let (a, b) = (&roots[pair.0], &roots[pair.1]);
+                let total = a.1 + b.1;
+                let prec = a.0.prec().0;
+                let mut mean = Complex::with_val(prec, &a.0 * a.1 as u32);
+                mean += Complex::with_val(prec, &b.0 * b.1 as u32);
+                mean /= total as u32;
+                let mut next: Vec<(Complex, usize)> = roots
+                    .iter()
+                    .enumerate()
+                    .filter(|&(k, _)| k != pair.0 && k != pair.1)
+                    .map(|(_, r)| r.clone())
+                    .collect();
+                next.push((mean, total));
+                out.push(next);
+            }
+        }
+    }
+    out
 }
 
 /// Disjoint sets of `0..n` with path halving.
@@ -340,61 +556,23 @@ fn factors_of_clusters<K: LsqField>(
     Ok(out)
 }
 
-/// The distinct roots of the fitted factors with their multiplicities, multiplicity
-/// descending, then by real part: as elements of the field and as centres in its real field.
+/// The distinct roots of the fitted factors with their multiplicities ([`roots_of_factors`]),
+/// also as elements of the field.
 fn fitted_roots<K: LsqField>(
     factors: &[(DensePoly<K>, usize)],
 ) -> Result<Vec<(K::Element, Centre<K::Real>, usize)>> {
-    let mut out = Vec::new();
-    for (f, j) in factors {
-        let field = f.ring().clone();
-        let real = field.real_field();
-        let centre = |z: &K::Element| -> Result<Centre<K::Real>> {
-            let (re, im) = field.to_rational_parts(z)?;
-            Ok(Centre {
-                re: real.from_rational(&re),
-                im: real.from_rational(&im),
-            })
-        };
-        match f.degree() {
-            None | Some(0) => {}
-            Some(1) => {
-                let z = field.neg(&field.try_div(&f.coeff(0), &f.coeff(1))?);
-                let c = centre(&z)?;
-                out.push((z, c, *j));
-            }
-            Some(_) => {
-                let bits = root_bits(&field);
-                let digits = ((bits as f64) * std::f64::consts::LOG10_2).ceil() as u32 + 2;
-                let (re, im) = exact_parts(f)?;
-                let set = roots_exact_complex_with(&re, &im, &RootOptions::new(digits))?;
-                for r in &set.roots {
-                    let (Some(a), Some(b)) = (r.re.to_rational(), r.im.to_rational()) else {
-                        return Err(Error::NotRepresentable("a non-finite root".into()));
-                    };
-                    let z = field.from_rational_parts(&a, &b)?;
-                    let c = Centre {
-                        re: real.from_rational(&a),
-                        im: real.from_rational(&b),
-                    };
-                    for _ in 0..r.multiplicity {
-                        out.push((z.clone(), c.clone(), *j));
-                    }
-                }
-            }
-        }
-    }
-    let real = factors.first().map(|(f, _)| f.ring().real_field());
-    if let Some(real) = real {
-        out.sort_by(|a, b| {
-            b.2.cmp(&a.2).then_with(|| {
-                real.to_f64(&a.1.re)
-                    .total_cmp(&real.to_f64(&b.1.re))
-                    .then(real.to_f64(&a.1.im).total_cmp(&real.to_f64(&b.1.im)))
-            })
-        });
-    }
-    Ok(out)
+    let Some(field) = factors.first().map(|(f, _)| f.ring().clone()) else {
+        return Ok(Vec::new());
+    };
+    let real = field.real_field();
+    roots_of_factors(factors, 1)?
+        .into_iter()
+        .map(|(c, m)| {
+            let z =
+                field.from_rational_parts(&real.to_rational(&c.re)?, &real.to_rational(&c.im)?)?;
+            Ok((z, c, m))
+        })
+        .collect()
 }
 
 /// The fit as a [`NoisyStructure`]: the leading coefficient refitted (a complex scalar), the

@@ -25,15 +25,15 @@ pub const CHAIN_GROWTH_FACTORS: [f64; 3] = [1.0, 100.0, 1e4];
 
 /// How many structures (best first) have their neighbours proposed ([`repartitions`],
 /// [`offset_splits`]).
-const NEIGHBOUR_SEEDS: usize = 8;
+pub(super) const NEIGHBOUR_SEEDS: usize = 8;
 
 /// The work of the neighbour proposals at most, in fits times `(n + 1)²` (a fit costs about
 /// that): 200 fits at degree 19, 31 at degree 50, 2 at degree 200.
-const NEIGHBOUR_WORK: usize = 80_000;
+pub(super) const NEIGHBOUR_WORK: usize = 80_000;
 
 /// A fit whose backward error is above this (it removes less than half of the data's norm)
 /// is no evidence of where its roots are, and seeds no neighbours.
-const SEED_MAX_BACKWARD_ERROR: f64 = 0.5;
+pub(super) const SEED_MAX_BACKWARD_ERROR: f64 = 0.5;
 
 /// The distances (relative to `max(1, |z|)`) at which a multiple root is split in two.
 const SPLIT_OFFSETS: [f64; 3] = [1e-2, 1e-3, 1e-4];
@@ -110,6 +110,10 @@ pub enum CandidateSource {
     /// A group of close roots of one of the closest structures merged, or re-partitioned
     /// into two roots with the group's mean and variance (`repartitions`).
     Repartition,
+    /// One unit of multiplicity moved between two nearby roots of one of the closest
+    /// structures, or two nearby roots merged (complex coefficients,
+    /// [`squarefree_at_noise_complex`](super::squarefree_at_noise_complex)).
+    Transfer,
     /// A clustering of the data's roots (complex coefficients,
     /// [`squarefree_at_noise_complex`](super::squarefree_at_noise_complex)).
     Clusters,
@@ -118,7 +122,8 @@ pub enum CandidateSource {
 }
 
 impl CandidateSource {
-    /// A short name for reports: `gcd-chain-100`, `residues`, `ladder`, `simple`.
+    /// A short name for reports: `gcd-chain-100`, `residues`, `ladder`, `split`,
+    /// `repartition`, `transfer`, `clusters`, `simple`.
     pub fn name(&self) -> String {
         match self {
             CandidateSource::GcdChain { growth } => format!("gcd-chain-{growth}"),
@@ -126,6 +131,7 @@ impl CandidateSource {
             CandidateSource::Ladder => "ladder".into(),
             CandidateSource::Split => "split".into(),
             CandidateSource::Repartition => "repartition".into(),
+            CandidateSource::Transfer => "transfer".into(),
             CandidateSource::Clusters => "clusters".into(),
             CandidateSource::Simple => "simple".into(),
         }
@@ -469,7 +475,7 @@ pub(super) fn best_within<F: LsqField>(
 /// The structures the GCD chains ([`identify_multiplicities`], each growth factor of
 /// [`CHAIN_GROWTH_FACTORS`]) and the residue method ([`detect_structure`]) find at the
 /// tolerance `accept`, as initial factors with their source.
-fn gcd_candidates<G: RealField>(
+pub(super) fn gcd_candidates<G: LsqField>(
     p: &DensePoly<G>,
     accept: Magnitude,
     opts: &NoiseOptions,
@@ -490,7 +496,7 @@ fn gcd_candidates<G: RealField>(
 
 /// How far above the rounding of f64 (`(n + 1)·2⁻⁵³`) the tolerance must be for the
 /// candidates to be generated in f64 ([`coarse_candidates`]).
-const COARSE_MARGIN: f64 = 100.0;
+pub(super) const COARSE_MARGIN: f64 = 100.0;
 
 /// [`gcd_candidates`] computed in f64 ([`coarse_copy`]), when that loses nothing; `None`
 /// otherwise. Only the candidates' initial factors come from f64: the fits run in the working

@@ -6,8 +6,8 @@
 use super::Centre;
 use crate::algorithms::approx_gcd::Weights;
 use crate::algorithms::linalg::{LsqField, LsqQr, Snap, conv};
-use crate::algorithms::roots::{RootOptions, roots_exact_with};
-use crate::domain::{Magnitude, NumericRing, RealField, Ring};
+use crate::algorithms::roots::{RootOptions, roots_exact_complex_with};
+use crate::domain::{Magnitude, NumericRing, RationalField, Ring};
 use crate::error::{Error, Result};
 use crate::poly::DensePoly;
 use rug::Rational;
@@ -35,13 +35,13 @@ pub struct PejorativeFit<F: NumericRing> {
     pub iterations: usize,
 }
 
-impl<F: RealField> PejorativeFit<F> {
+impl<F: LsqField> PejorativeFit<F> {
     /// The distinct roots with multiplicity ≥ 2 (roots of the `F_j`, `j ≥ 2`), multiplicity
     /// descending.
     ///
     /// # Errors
     /// As [`crate::algorithms::roots::roots_exact_with`].
-    pub fn multiple_roots(&self) -> Result<Vec<(Centre<F>, usize)>> {
+    pub fn multiple_roots(&self) -> Result<Vec<(Centre<F::Real>, usize)>> {
         roots_of_factors(&self.factors, 2)
     }
 
@@ -49,17 +49,17 @@ impl<F: RealField> PejorativeFit<F> {
     ///
     /// # Errors
     /// As [`crate::algorithms::roots::roots_exact_with`].
-    pub fn roots(&self) -> Result<Vec<(Centre<F>, usize)>> {
+    pub fn roots(&self) -> Result<Vec<(Centre<F::Real>, usize)>> {
         roots_of_factors(&self.factors, 1)
     }
 }
 
 /// The roots of the factors with multiplicity ≥ `min_mult`, multiplicity descending, then by
 /// real part.
-pub(super) fn roots_of_factors<F: RealField>(
+pub(super) fn roots_of_factors<F: LsqField>(
     factors: &[(DensePoly<F>, usize)],
     min_mult: usize,
-) -> Result<Vec<(Centre<F>, usize)>> {
+) -> Result<Vec<(Centre<F::Real>, usize)>> {
     let mut out = Vec::new();
     for (f, j) in factors.iter().rev() {
         if *j < min_mult {
@@ -72,28 +72,49 @@ pub(super) fn roots_of_factors<F: RealField>(
     Ok(out)
 }
 
-/// The roots of one factor: exactly for degree 1, else certified roots of its exact value.
-pub(super) fn factor_roots<F: RealField>(f: &DensePoly<F>) -> Result<Vec<Centre<F>>> {
+/// The exact real and imaginary parts of `p` as two polynomials over Q.
+pub(super) fn exact_parts<F: LsqField>(
+    p: &DensePoly<F>,
+) -> Result<(DensePoly<RationalField>, DensePoly<RationalField>)> {
+    let field = p.ring();
+    let mut re = Vec::with_capacity(p.coeffs().len());
+    let mut im = Vec::with_capacity(p.coeffs().len());
+    for c in p.coeffs() {
+        let (a, b) = field.to_rational_parts(c)?;
+        re.push(a);
+        im.push(b);
+    }
+    Ok((
+        DensePoly::new(RationalField, re),
+        DensePoly::new(RationalField, im),
+    ))
+}
+
+/// The roots of one factor: exactly for degree 1, else certified roots of its exact value
+/// (over Q, or over Q(i) for complex coefficients).
+pub(super) fn factor_roots<F: LsqField>(f: &DensePoly<F>) -> Result<Vec<Centre<F::Real>>> {
     let field = f.ring().clone();
+    let real = field.real_field();
     match f.degree() {
         None | Some(0) => Ok(Vec::new()),
         Some(1) => {
             let r = field.neg(&field.try_div(&f.coeff(0), &f.coeff(1))?);
-            Ok(vec![Centre::real(&field, r)])
+            let (re, im) = field.parts(&r);
+            Ok(vec![Centre { re, im }])
         }
         Some(_) => {
-            let q = f.change_field(&crate::domain::RationalField)?;
+            let (re, im) = exact_parts(f)?;
             let bits = field.precision_bits().unwrap_or(256);
             let digits = ((bits as f64) * std::f64::consts::LOG10_2).ceil() as u32 + 2;
-            let set = roots_exact_with(&q, &RootOptions::new(digits))?;
+            let set = roots_exact_complex_with(&re, &im, &RootOptions::new(digits))?;
             let mut out = Vec::new();
             for r in &set.roots {
                 let re = r.re.to_rational().unwrap_or_default();
                 let im = r.im.to_rational().unwrap_or_default();
                 for _ in 0..r.multiplicity {
                     out.push(Centre {
-                        re: field.from_rational(&re),
-                        im: field.from_rational(&im),
+                        re: real.from_rational(&re),
+                        im: real.from_rational(&im),
                     });
                 }
             }

@@ -7,7 +7,7 @@ use super::mpfr_precision;
 use super::refine::factor_roots;
 use crate::algorithms::approx_gcd::{ApproxGcdOptions, Weights, approx_gcd, approx_gcd_of_degree};
 use crate::algorithms::linalg::LsqField;
-use crate::domain::{Magnitude, RealField};
+use crate::domain::{ConvertExact, Magnitude};
 use crate::error::{Error, Result};
 use crate::poly::DensePoly;
 use rug::Complex;
@@ -31,7 +31,7 @@ use rug::Complex;
 ///
 /// # Errors
 /// As [`approx_gcd`].
-pub fn detect_structure<F: RealField>(
+pub fn detect_structure<F: LsqField>(
     p: &DensePoly<F>,
     tol: Magnitude,
     weights: Weights,
@@ -68,7 +68,7 @@ pub fn detect_structure<F: RealField>(
 }
 
 /// The residue method of [`detect_structure`].
-fn residue_structure<F: RealField>(
+fn residue_structure<F: LsqField>(
     p: &DensePoly<F>,
     v: &DensePoly<F>,
     w: &DensePoly<F>,
@@ -76,10 +76,11 @@ fn residue_structure<F: RealField>(
     let field = p.ring().clone();
     let n = p.degree().unwrap_or(0);
     let prec = mpfr_precision(&field, 256);
+    let real = field.real_field();
     let to_c = |q: &DensePoly<F>| -> Result<Vec<Complex>> {
         q.coeffs()
             .iter()
-            .map(|c| Ok(Complex::with_val(prec, field.to_rational(c)?)))
+            .map(|c| Ok(Complex::with_val(prec, field.to_rational_parts(c)?)))
             .collect()
     };
     let eval = |c: &[Complex], z: &Complex| -> Complex {
@@ -98,7 +99,7 @@ fn residue_structure<F: RealField>(
     let mut groups: std::collections::BTreeMap<usize, Vec<Complex>> = Default::default();
     let mut total = 0;
     for z in &roots {
-        let zc = Complex::with_val(prec, (field.to_rational(&z.re)?, field.to_rational(&z.im)?));
+        let zc = Complex::with_val(prec, (real.to_rational(&z.re)?, real.to_rational(&z.im)?));
         let d = eval(&dv, &zc);
         if d.is_zero() {
             return Ok(None);
@@ -119,7 +120,8 @@ fn residue_structure<F: RealField>(
     }
     let mut out = Vec::new();
     for (k, zs) in groups {
-        // ∏ (x − z): conjugate roots share their residue, so the product is real
+        // ∏ (x − z): over a real field conjugate roots share their residue, so the product
+        // is real (its imaginary parts are rounding)
         let mut c = vec![Complex::with_val(prec, 1)];
         for z in &zs {
             let mut next = vec![Complex::new(prec); c.len() + 1];
@@ -131,11 +133,10 @@ fn residue_structure<F: RealField>(
         }
         let coeffs = c
             .iter()
-            .map(|a| {
-                a.real()
-                    .to_rational()
-                    .map(|q| field.from_rational(&q))
-                    .ok_or_else(|| Error::NotRepresentable("a non-finite root".into()))
+            .map(|a| match (a.real().to_rational(), a.imag().to_rational()) {
+                (Some(re), Some(_)) if !field.is_complex() => Ok(field.from_rational(&re)),
+                (Some(re), Some(im)) => field.from_rational_parts(&re, &im),
+                _ => Err(Error::NotRepresentable("a non-finite root".into())),
             })
             .collect::<Result<Vec<_>>>()?;
         out.push((DensePoly::new(field.clone(), coeffs), k));
@@ -144,7 +145,7 @@ fn residue_structure<F: RealField>(
 }
 
 /// Zeng's GCD chain of [`detect_structure`] (the tolerance the same at every level).
-fn gcd_chain_structure<F: RealField>(
+fn gcd_chain_structure<F: LsqField>(
     p: &DensePoly<F>,
     tol: Magnitude,
     weights: Weights,
