@@ -7,11 +7,13 @@ use crate::poly::{AnyPoly, Poly, PyField, pythonize_json};
 use crate::sqf::{field_or_prec, tolerance, weights};
 use hensel_lab::Error;
 use hensel_lab::algorithms::approx_gcd::{
-    APPROX_GCD_FIELDS, ApproxGcd as EngineApproxGcd, ApproxGcdOptions, Weights, approx_gcd_json,
-    approx_gcd_of_exact,
+    APPROX_GCD_FIELDS, ApproxGcd as EngineApproxGcd, ApproxGcdOptions, Weights,
+    approx_gcd_in_field, approx_gcd_json, approx_gcd_of_exact,
 };
 use hensel_lab::algorithms::gcd::gcd_exact;
-use hensel_lab::domain::{FieldSpec, Magnitude, RealField};
+use hensel_lab::algorithms::linalg::LsqField;
+use hensel_lab::domain::{ComplexF64Field, ComplexMpfrField, FieldSpec, Magnitude, RationalField};
+use hensel_lab::poly::{MultiPoly, reduce_imaginary_unit};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
@@ -114,7 +116,7 @@ pub struct ApproxGcd {
     json: serde_json::Value,
 }
 
-fn capture<F: PyField + RealField>(
+fn capture<F: PyField + LsqField>(
     r: &EngineApproxGcd<F>,
     var: &str,
     w: Weights,
@@ -325,12 +327,32 @@ pub fn approx_gcd(
         .with_tolerance(tolerance(tol, "tol")?)
         .with_weights(w);
     let spec = field_or_prec(field, prec)?.unwrap_or(FieldSpec::Q);
-    compute(py, move || {
-        hensel_lab::with_real_field!(spec, f => {
+    compute(py, move || match spec {
+        FieldSpec::ComplexF64 => complex(&a, &b, var.as_deref(), &ComplexF64Field, &opts, w),
+        FieldSpec::ComplexMpfr(bits) => {
+            let field = ComplexMpfrField::try_new(bits)?;
+            complex(&a, &b, var.as_deref(), &field, &opts, w)
+        }
+        _ => hensel_lab::with_real_field!(spec, f => {
             let (r, var) = approx_gcd_of_exact(&a, &b, var.as_deref(), &f, &opts)?;
             capture(&r, &var, w)
         }, other => Err(Error::invalid(format!(
             "approx_gcd runs over {APPROX_GCD_FIELDS}, not field={other}"
-        ))))
+        )))),
     })
+}
+
+/// The approximate GCD over a complex field: `I` in `a` and `b` is the imaginary unit.
+fn complex<K: PyField + LsqField>(
+    a: &MultiPoly<RationalField>,
+    b: &MultiPoly<RationalField>,
+    var: Option<&str>,
+    field: &K,
+    opts: &ApproxGcdOptions,
+    w: Weights,
+) -> hensel_lab::Result<ApproxGcd> {
+    let a = reduce_imaginary_unit(a, "I", field)?;
+    let b = reduce_imaginary_unit(b, "I", field)?;
+    let (r, var) = approx_gcd_in_field(&a, &b, var, opts)?;
+    capture(&r, &var, w)
 }

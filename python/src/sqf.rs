@@ -249,7 +249,7 @@ fn centres_of<F: PyField + RealField>(
     v.iter().map(|c| Centre::of(f, c)).collect()
 }
 
-pub(crate) fn factors_of<F: PyField + RealField>(
+pub(crate) fn factors_of<F: PyField>(
     v: &[(DensePoly<F>, usize)],
     var: &str,
 ) -> hensel_lab::Result<Vec<(AnyPoly, usize)>> {

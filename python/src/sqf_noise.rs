@@ -9,12 +9,17 @@ use crate::sqf::{Centre, SqfLadder, capture_ladder, factor_dicts, factor_list, f
 use crate::values::py_to_parts;
 use hensel_lab::Error;
 use hensel_lab::algorithms::approx_gcd::Weights;
+use hensel_lab::algorithms::linalg::LsqField;
 use hensel_lab::algorithms::sqf::{
     APPROX_SQF_FIELDS, NoiseOptions, NoiseSource, NoiseSqf, NoisyStructure as EngineStructure,
-    decimal_noise, noise_field, noise_json, squarefree_at_noise_mpfr, squarefree_at_noise_of_exact,
+    decimal_noise, noise_answer_json, noise_field, noise_json,
+    squarefree_at_noise_complex_of_exact, squarefree_at_noise_mpfr, squarefree_at_noise_of_exact,
     squarefree_input,
 };
-use hensel_lab::domain::{FieldSpec, Magnitude, RationalField, RealField};
+use hensel_lab::domain::{
+    ComplexF64Field, ComplexMpfrField, FieldSpec, Magnitude, RationalField, RealField,
+};
+use hensel_lab::encode::json::JsonField;
 use hensel_lab::poly::MultiPoly;
 use pyo3::prelude::*;
 use pyo3::types::PyList;
@@ -40,11 +45,12 @@ pub struct NoisyStructure {
 }
 
 impl NoisyStructure {
-    fn of<F: PyField + RealField>(
-        field: &F,
-        s: &EngineStructure<F>,
-        var: &str,
-    ) -> hensel_lab::Result<Self> {
+    /// `field` is the real field of the structure's field (the roots' parts are in it).
+    fn of<F>(field: &F::Real, s: &EngineStructure<F>, var: &str) -> hensel_lab::Result<Self>
+    where
+        F: PyField + LsqField,
+        F::Real: PyField + RealField + JsonField,
+    {
         Ok(NoisyStructure {
             structure: s.structure.clone(),
             roots: s
@@ -176,26 +182,44 @@ fn capture<F: PyField + RealField>(
     source: NoiseSource,
     var: &str,
 ) -> hensel_lab::Result<SqfAtNoise> {
+    let mut out = capture_without_ladder(a, source, var)?;
+    out.ladder = a
+        .ladder
+        .as_ref()
+        .map(|l| capture_ladder(l, var))
+        .transpose()?;
+    out.json = noise_json(a, source, var);
+    Ok(out)
+}
+
+/// The answer without the tolerance ladder: over the complex fields (no ladder there), and
+/// the part shared with the real fields.
+fn capture_without_ladder<F>(
+    a: &NoiseSqf<F>,
+    source: NoiseSource,
+    var: &str,
+) -> hensel_lab::Result<SqfAtNoise>
+where
+    F: PyField + LsqField,
+    F::Real: PyField + RealField + JsonField,
+{
     let f = a.working.ring();
+    let real = f.real_field();
     Ok(SqfAtNoise {
         var: var.to_string(),
         field: f.spec(),
         noise: a.noise,
         noise_source: source,
         weights: a.weights,
-        answer: NoisyStructure::of(f, &a.answer, var)?,
+        answer: NoisyStructure::of(&real, &a.answer, var)?,
         also_within_noise: a.also_within_noise.clone(),
         alternatives: a
             .alternatives
             .iter()
-            .map(|s| NoisyStructure::of(f, s, var))
+            .map(|s| NoisyStructure::of(&real, s, var))
             .collect::<hensel_lab::Result<_>>()?,
-        ladder: a
-            .ladder
-            .as_ref()
-            .map(|l| capture_ladder(l, var))
-            .transpose()?,
-        json: noise_json(a, source, var),
+        ladder: None,
+        json: noise_answer_json(a, source, var),
     })
 }
 
@@ -316,6 +340,24 @@ pub fn noise_level(obj: &Bound<'_, PyAny>) -> PyResult<Option<Magnitude>> {
     Ok(Some(Magnitude::from_rational(&re)))
 }
 
+/// The structure at a noise level over a complex field (`I` in `p` the imaginary unit).
+fn complex<K>(
+    p: &MultiPoly<RationalField>,
+    var: Option<String>,
+    field: &K,
+    noise: Option<Magnitude>,
+    decimal: Option<(Magnitude, u32)>,
+    opts: &NoiseOptions,
+) -> hensel_lab::Result<SqfAtNoise>
+where
+    K: PyField + LsqField,
+    K::Real: PyField + RealField + JsonField,
+{
+    let (a, source, var) =
+        squarefree_at_noise_complex_of_exact(p, var.as_deref(), field, noise, decimal, opts)?;
+    capture_without_ladder(&a, source, &var)
+}
+
 /// Runs the structure at a noise level for `sqf(approx=True, noise=...)`: `text` is the
 /// input as typed (for the default noise from its decimals), `spec` the field asked for
 /// (`None` or q: MPFR at a precision chosen from θ and the condition).
@@ -331,6 +373,20 @@ pub fn sqf_at_noise(
     let decimal = text.as_deref().and_then(decimal_noise);
     let opts = NoiseOptions::new(Magnitude::ZERO).with_weights(weights);
     let result = compute(py, move || {
+        if spec.is_some_and(|s| s.is_complex()) {
+            return match spec {
+                Some(FieldSpec::ComplexF64) => {
+                    complex(&p, var, &ComplexF64Field, noise, decimal, &opts)
+                }
+                Some(FieldSpec::ComplexMpfr(bits)) => {
+                    let field = ComplexMpfrField::try_new(bits)?;
+                    complex(&p, var, &field, noise, decimal, &opts)
+                }
+                _ => Err(Error::Internal(
+                    "a complex field that is not complex".into(),
+                )),
+            };
+        }
         let (d, var) = squarefree_input(&p, var.as_deref())?;
         let n = d.degree().unwrap_or(0);
         match spec {

@@ -2,6 +2,7 @@
 gcd, cross-checked against SymPy and python-flint (expected values from them, from closed
 forms, or from the problem statement — never from this module's own output)."""
 
+import math
 import random
 from fractions import Fraction
 
@@ -333,10 +334,64 @@ def test_approx_gcd_finds_the_planted_factor():
     assert exact.degree == 1 and exact.backward_error == 0 and str(exact.gcd) == "x - 1"
     with pytest.raises(hl.InvalidInput):
         hl.approx_gcd("x*y", "x", tol=1e-3)
-    with pytest.raises(hl.InvalidInput, match="complex"):
-        hl.approx_gcd("x", "x", tol=1e-3, field="complex-f64")
+    with pytest.raises(hl.InvalidInput, match="q-num"):
+        hl.approx_gcd("x", "x", tol=1e-3, field="q-num")
     with pytest.raises(hl.InvalidInput, match="tol"):
         hl.approx_gcd("x", "x", tol="-1")
+
+
+def test_approx_gcd_over_the_complex_fields():
+    """`I` is the imaginary unit in the complex fields. The degree-1 ε-GCD is the nearest
+    common root: the pair with the common root z nearest to (f, g) is at distance
+    (|f(z)|²/‖(1, z, z²)‖² + |g(z)|²/‖(1, z, z²)‖²)^(1/2), minimised here by mpmath's
+    Newton iteration on the gradient, independently of the module."""
+    mpmath.mp.dps = 30
+    f = [mpmath.mpc(0, -2) + 0, mpmath.mpc(-2, -1) + mpmath.mpf(10) ** -9, mpmath.mpc(1)]
+    g = [mpmath.mpc(3, 0), mpmath.mpc(0, 2), mpmath.mpc(1)]  # (x - i)(x + 3i) = x² + 2i x + 3
+
+    def ev(c, z):
+        return c[0] + c[1] * z + c[2] * z * z
+
+    data = math.sqrt(sum(abs(c) ** 2 for c in f + g))
+
+    def dist2(x, y):
+        z = mpmath.mpc(x, y)
+        s = 1 + abs(z) ** 2 + abs(z) ** 4
+        return (abs(ev(f, z)) ** 2 + abs(ev(g, z)) ** 2) / s
+
+    grad = [lambda x, y: mpmath.diff(dist2, (x, y), (1, 0)),
+            lambda x, y: mpmath.diff(dist2, (x, y), (0, 1))]
+    x, y = mpmath.findroot(grad, (mpmath.mpf("0.0000000001"), mpmath.mpf(1)))
+    z_ref = complex(x, y)
+    beta_ref = float(mpmath.sqrt(dist2(x, y))) / data
+    a = "(x - I)*(x - 2) + 1/1000000000*x"
+    b = "(x - I)*(x + 3*I)"
+    for field in ("complex-f64", "complex-mpfr:100"):
+        r = hl.approx_gcd(a, b, tol=1e-6, field=field)
+        assert r.degree == 1 and r.field == field
+        c = r.gcd.to_dict()
+        root = -complex(c[(0,)]) / complex(c[(1,)])
+        assert abs(root - z_ref) < 1e-8, (field, root, z_ref)
+        assert abs(float(r.backward_error) - beta_ref) <= 1e-3 * beta_ref
+        assert r.to_dict(strings=True)["degree"] == 1
+        assert hl.approx_gcd(a, b, tol=beta_ref / 10, field=field).degree == 0
+
+
+def test_structure_at_a_noise_level_over_the_complex_fields():
+    """(x − i)³(x − 2 + i)² with (1 + i)·1e-12·x² added: at noise 1e-10 the structure
+    [3, 2] with its roots near i and 2 − i (the perturbation moves them by far less than
+    1e-6), over complex f64 and complex MPFR; no tolerance ladder there."""
+    p = "(x - I)^3*(x - 2 + I)^2 + (1 + I)/10^12*x^2"
+    for field in ("complex-f64", "complex-mpfr:128"):
+        a = hl.sqf(p, approx=True, noise=1e-10, field=field)
+        assert a.answer.structure == [3, 2], field
+        assert a.ladder is None
+        got = {m: complex(float(z.re), float(z.im)) for z, m in a.answer.roots}
+        assert abs(got[3] - 1j) < 1e-6 and abs(got[2] - (2 - 1j)) < 1e-6, got
+        assert a.answer.backward_error <= mpmath.mpf("1e-10")
+        assert a.to_dict(strings=True)["ladder"] is None
+    with pytest.raises(hl.InvalidInput):
+        hl.sqf(p, approx=True, field="complex-f64")
 
 
 # ---- numeric fields ----------------------------------------------------------------------

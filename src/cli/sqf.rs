@@ -26,7 +26,7 @@ use crate::algorithms::linalg::LsqField;
 use crate::algorithms::sqf::{
     APPROX_SQF_FIELDS, ApproxSqf, NoiseOptions, NoiseSource, NoiseSqf, SqfOptions,
     approx_squarefree_of_exact, decimal_noise, exact_squarefree, ladder_json, noise_answer_json,
-    noise_field, noise_json, squarefree_at_noise_complex, squarefree_at_noise_mpfr,
+    noise_field, noise_json, squarefree_at_noise_complex_of_exact, squarefree_at_noise_mpfr,
     squarefree_at_noise_of_exact, squarefree_input,
 };
 use crate::domain::{
@@ -36,9 +36,7 @@ use crate::domain::{
 use crate::encode::json::{Envelope, JsonField};
 use crate::error::{Error, Result};
 use crate::poly::substitute_values;
-use crate::poly::{
-    DensePoly, MultiPoly, ParseOptions, parse_exact, parse_with, reduce_imaginary_unit,
-};
+use crate::poly::{DensePoly, MultiPoly, ParseOptions, parse_exact, parse_with};
 use rug::{Float, Rational};
 use serde_json::Value;
 
@@ -393,25 +391,14 @@ where
     K: LsqField + JsonField,
     K::Real: JsonField,
 {
-    let poly = match args.poly.vars().index_of("I") {
-        Some(i) => reduce_imaginary_unit(&args.poly, i, field)?,
-        None => args.poly.change_field(field)?,
-    };
-    let (p, var) = poly.to_dense(args.var.as_deref())?;
-    crate::limits::check_univariate_work(
-        "the multiplicity structure at a noise level",
-        p.degree().unwrap_or(0) as u64,
-        4,
-        1,
+    let (a, source, var) = squarefree_at_noise_complex_of_exact(
+        &args.poly,
+        args.var.as_deref(),
+        field,
+        request.theta,
+        request.decimal,
+        &request.opts,
     )?;
-    let (noise, source) = match (request.theta, request.decimal) {
-        (Some(t), _) => (t, NoiseSource::Given),
-        (None, Some((t, d))) => (t, NoiseSource::DecimalDigits(d)),
-        (None, None) => (field.unit_roundoff(), NoiseSource::Roundoff),
-    };
-    let mut opts = request.opts;
-    opts.noise = noise;
-    let a = squarefree_at_noise_complex(&p, &opts)?;
     let body = noise_answer_json(&a, source, &var);
     Ok(noise_output(&a, body, source, &var, &spec.to_string()))
 }

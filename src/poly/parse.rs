@@ -102,39 +102,36 @@ pub fn parse_with<R: ConvertExact>(
     options: &ParseOptions,
 ) -> Result<MultiPoly<R>> {
     let (p, imag) = parse_exact_with(text, options)?;
-    match imag {
-        Some(i) => reduce_imaginary_unit(&p, i, field),
-        None => p.change_field(field),
+    match (imag, options.imaginary_unit.as_deref()) {
+        (Some(_), Some(name)) => reduce_imaginary_unit(&p, name, field),
+        _ => p.change_field(field),
     }
 }
 
-/// The exact polynomial `p`, in which the variable number `i` stands for the imaginary
-/// unit, reduced by `i² = −1` and rounded once per coefficient into `field` (a complex
-/// field; a real field takes only real results). The variable `i` is dropped.
+/// The exact polynomial `p`, in which the variable `name` (if it occurs) stands for the
+/// imaginary unit, reduced by `name² = −1` and rounded once per coefficient into `field` (a
+/// complex field; a real field takes only real results). The variable `name` is dropped;
+/// without it this is [`MultiPoly::change_field`].
 ///
 /// ```
 /// use hensel_lab::domain::ComplexF64Field;
 /// use hensel_lab::poly::{parse_exact, reduce_imaginary_unit};
 /// let p = parse_exact("(x - I)^2").unwrap(); // variables I, x
-/// let c = reduce_imaginary_unit(&p, 0, &ComplexF64Field).unwrap();
+/// let c = reduce_imaginary_unit(&p, "I", &ComplexF64Field).unwrap();
 /// assert_eq!(c.vars().names(), ["x"]);
-/// assert_eq!(c.to_string(), "x^2 + -2*I*x + -1");
+/// assert_eq!(c.to_string(), "x^2 - 2.0*I*x - 1.0");
 /// ```
 ///
 /// # Errors
-/// [`Error::InvalidInput`] when `i` is not a variable of `p`;
 /// [`Error::NotRepresentable`] when a coefficient has no image in `field`.
 pub fn reduce_imaginary_unit<R: ConvertExact>(
     p: &MultiPoly<RationalField>,
-    i: usize,
+    name: &str,
     field: &R,
 ) -> Result<MultiPoly<R>> {
-    if i >= p.vars().len() {
-        return Err(Error::invalid(format!(
-            "the imaginary unit is variable {i}, but the polynomial has {} variables",
-            p.vars().len()
-        )));
-    }
+    let Some(i) = p.vars().index_of(name) else {
+        return p.change_field(field);
+    };
     let vars = Vars::new(
         p.vars()
             .names()

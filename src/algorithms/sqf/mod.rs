@@ -65,8 +65,9 @@ pub use report::{
 };
 pub use request::{
     APPROX_SQF_FIELDS, EXACT_SQF_METHOD, ExactSquarefree, NoiseSource, approx_squarefree_of_exact,
-    decimal_noise, exact_squarefree, noise_field, noise_precision, squarefree_at_noise_mpfr,
-    squarefree_at_noise_of_exact, squarefree_input,
+    decimal_noise, exact_squarefree, noise_field, noise_precision,
+    squarefree_at_noise_complex_of_exact, squarefree_at_noise_mpfr, squarefree_at_noise_of_exact,
+    squarefree_input,
 };
 pub use scaling::scale_unit_coefficients;
 pub use structure::{detect_structure, identify_multiplicities};

@@ -5,14 +5,16 @@
 
 use super::{
     ApproxSqf, NoiseOptions, NoiseSqf, SqfOptions, approx_squarefree, squarefree_at_noise,
+    squarefree_at_noise_complex,
 };
 use crate::algorithms::gcd::squarefree_q;
+use crate::algorithms::linalg::LsqField;
 use crate::domain::{
     ConvertExact, FieldSpec, Magnitude, MpfrField, NumericRing, RationalField, RealField,
 };
 use crate::encode::json;
 use crate::error::{Error, Result};
-use crate::poly::{DensePoly, MultiPoly};
+use crate::poly::{DensePoly, MultiPoly, reduce_imaginary_unit};
 use rug::Rational;
 use serde_json::{Value, json};
 
@@ -333,6 +335,53 @@ pub fn squarefree_at_noise_of_exact<F: RealField + ConvertExact>(
     let mut o = *opts;
     o.noise = theta;
     Ok((squarefree_at_noise(&p.change_field(field)?, &o)?, source))
+}
+
+/// The structure at a noise level ([`squarefree_at_noise_complex`]) of the exact `p` in a
+/// complex field: the variable `I` of `p`, if it occurs, is the imaginary unit; `p` is then
+/// univariate in `var` (else its only other variable), rounded once into `field`, after the
+/// cost check (n⁴). `noise = None` takes it from the data as
+/// [`squarefree_at_noise_of_exact`] does. Returns the variable's name as well: the
+/// `--field complex-…` path of `sqf --approx --noise` and of the Python module.
+///
+/// ```
+/// use hensel_lab::algorithms::sqf::{NoiseOptions, squarefree_at_noise_complex_of_exact};
+/// use hensel_lab::domain::{ComplexMpfrField, Magnitude};
+/// use hensel_lab::poly::parse_exact;
+/// let p = parse_exact("(x - I)^3*(x + 2*I)^2 + 1/10^12*x").unwrap();
+/// let opts = NoiseOptions::new(Magnitude::ZERO);
+/// let noise = Some(Magnitude::from_f64(1e-10));
+/// let (a, _, var) = squarefree_at_noise_complex_of_exact(&p, None, &ComplexMpfrField::new(128), noise, None, &opts).unwrap();
+/// assert_eq!((a.answer.structure.clone(), var.as_str()), (vec![3, 2], "x"));
+/// ```
+///
+/// # Errors
+/// As [`squarefree_at_noise_of_exact`]; [`Error::InvalidInput`] when `p` is not univariate
+/// besides `I`.
+pub fn squarefree_at_noise_complex_of_exact<K: LsqField>(
+    p: &MultiPoly<RationalField>,
+    var: Option<&str>,
+    field: &K,
+    noise: Option<Magnitude>,
+    decimal: Option<(Magnitude, u32)>,
+    opts: &NoiseOptions,
+) -> Result<(NoiseSqf<K>, NoiseSource, String)> {
+    let poly = reduce_imaginary_unit(p, "I", field)?;
+    let (d, var) = poly.to_dense(var)?;
+    crate::limits::check_univariate_work(
+        "the multiplicity structure at a noise level",
+        d.degree().unwrap_or(0) as u64,
+        4,
+        1,
+    )?;
+    let (theta, source) = match (noise, decimal) {
+        (Some(t), _) => (t, NoiseSource::Given),
+        (None, Some((t, d))) => (t, NoiseSource::DecimalDigits(d)),
+        (None, None) => (field.unit_roundoff(), NoiseSource::Roundoff),
+    };
+    let mut o = *opts;
+    o.noise = theta;
+    Ok((squarefree_at_noise_complex(&d, &o)?, source, var))
 }
 
 /// The cancellation in forming the nearest polynomial of `a`'s answer: the largest ratio
