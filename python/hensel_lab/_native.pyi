@@ -666,7 +666,8 @@ def sqf(
     noise: Optional[Union[Number, str]] = None,
 ) -> Union[SquareFree, SqfLadder, SqfAtNoise]:
     """Exact square-free decomposition, the approximate ladder with approx=True, or the
-    structure at a noise level with approx=True, noise=θ (or "data")."""
+    structure at a noise level with approx=True, noise=θ (or "data"); field="complex-f64"
+    or "complex-mpfr:BITS" (I the imaginary unit) with noise= only."""
 
 class Gcd:
     """The exact GCD over Q (leading coefficient 1, graded lex order) and the cofactors."""
@@ -725,7 +726,8 @@ def approx_gcd(
     weights: Optional[str] = None,
     var: Optional[str] = None,
 ) -> ApproxGcd:
-    """The approximate GCD (as hensel-lab gcd --tol)."""
+    """The approximate GCD (as hensel-lab gcd --tol); field="complex-f64" or
+    "complex-mpfr:BITS" reads I as the imaginary unit."""
 # ---- precision studies: the ladder, problems A and B, reproduce --------------------------
 
 import os

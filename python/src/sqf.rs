@@ -637,6 +637,8 @@ pub fn field_or_prec(field: Option<&str>, prec: Option<u32>) -> PyResult<Option<
 /// multiplicity within backward error θ, its roots, condition and attainable digits, and the
 /// ladder at θ; ``weights`` then defaults to ``"coefficientwise"``, ``tol`` and
 /// ``scale=False`` do not apply, and exact input runs in MPFR at a precision chosen from θ.
+/// With ``field="complex-f64"`` or ``"complex-mpfr:BITS"`` (``I`` in the text the imaginary
+/// unit) the structure at a noise level over the complex numbers (no ladder there).
 #[pyfunction]
 #[pyo3(signature = (poly, *, approx = false, tol = None, field = None, prec = None, weights = None, scale = true, at = None, var = None, constants = None, noise = None))]
 #[allow(clippy::too_many_arguments)]

@@ -346,7 +346,8 @@ def test_approx_gcd_over_the_complex_fields():
     (|f(z)|²/‖(1, z, z²)‖² + |g(z)|²/‖(1, z, z²)‖²)^(1/2), minimised here by mpmath's
     Newton iteration on the gradient, independently of the module."""
     mpmath.mp.dps = 30
-    f = [mpmath.mpc(0, -2) + 0, mpmath.mpc(-2, -1) + mpmath.mpf(10) ** -9, mpmath.mpc(1)]
+    # (x - i)(x - 2) + 1e-9·x = x² - (2 + i)x + 2i + 1e-9·x
+    f = [mpmath.mpc(0, 2), mpmath.mpc(-2, -1) + mpmath.mpf(10) ** -9, mpmath.mpc(1)]
     g = [mpmath.mpc(3, 0), mpmath.mpc(0, 2), mpmath.mpc(1)]  # (x - i)(x + 3i) = x² + 2i x + 3
 
     def ev(c, z):
@@ -359,9 +360,17 @@ def test_approx_gcd_over_the_complex_fields():
         s = 1 + abs(z) ** 2 + abs(z) ** 4
         return (abs(ev(f, z)) ** 2 + abs(ev(g, z)) ** 2) / s
 
-    grad = [lambda x, y: mpmath.diff(dist2, (x, y), (1, 0)),
-            lambda x, y: mpmath.diff(dist2, (x, y), (0, 1))]
-    x, y = mpmath.findroot(grad, (mpmath.mpf("0.0000000001"), mpmath.mpf(1)))
+    # Newton on the gradient, central differences at 30 digits
+    x, y, h = mpmath.mpf("0.00000000005"), mpmath.mpf(1), mpmath.mpf(10) ** -10
+    for _ in range(20):
+        gx = (dist2(x + h, y) - dist2(x - h, y)) / (2 * h)
+        gy = (dist2(x, y + h) - dist2(x, y - h)) / (2 * h)
+        hxx = (dist2(x + h, y) - 2 * dist2(x, y) + dist2(x - h, y)) / h**2
+        hyy = (dist2(x, y + h) - 2 * dist2(x, y) + dist2(x, y - h)) / h**2
+        hxy = (dist2(x + h, y + h) - dist2(x + h, y - h) - dist2(x - h, y + h)
+               + dist2(x - h, y - h)) / (4 * h**2)
+        det = hxx * hyy - hxy * hxy
+        x, y = x - (hyy * gx - hxy * gy) / det, y - (hxx * gy - hxy * gx) / det
     z_ref = complex(x, y)
     beta_ref = float(mpmath.sqrt(dist2(x, y))) / data
     a = "(x - I)*(x - 2) + 1/1000000000*x"

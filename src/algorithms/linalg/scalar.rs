@@ -229,8 +229,9 @@ macro_rules! complex_lsq_field {
 complex_lsq_field!(ComplexF64Field, F64Field);
 complex_lsq_field!(ComplexMpfrField, MpfrField);
 
-/// A QR factorisation over an [`LsqField`]: [`Mgs`] of the real form of the matrix (see the
-/// [module docs](self)), with columns, right-hand sides and solutions in the field itself.
+/// A QR factorisation over an [`LsqField`]: [`Mgs`] of the real form of the matrix (rows and
+/// unknowns interleaved: row `2i` is the real part of row `i`, row `2i + 1` its imaginary part),
+/// with columns, right-hand sides and solutions in the field itself.
 ///
 /// ```
 /// use hensel_lab::algorithms::linalg::{LsqQr, Snap};

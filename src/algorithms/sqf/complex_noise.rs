@@ -38,9 +38,10 @@ const CLUSTER_DIGITS: u32 = 8;
 /// above its rounding; and the **clusterings of the roots**: the roots
 /// of `p` (certified, [`roots_exact_complex_with`]; an unresolved cluster counts with its
 /// multiplicity) joined by single linkage in the distance `|z − w|/max(1, |z|, |w|)`; the
-/// [`MAX_CLUSTERINGS`] levels of the tree followed by the largest gaps (the next merge
-/// distance over the last one) each give one structure, their clusters corrected by Lloyd's
-/// reassignment to the nearest mean, each cluster a root of its size at its mean; then the **neighbours** of the closest structures, best first
+/// 11 levels of the tree followed by the largest gaps (the next merge distance over the last
+/// one) and the level with everything merged each give one structure, their clusters
+/// corrected by Lloyd's reassignment to the nearest mean, each cluster a root of its size at
+/// its mean; then the **neighbours** of the closest structures, best first
 /// (one unit of multiplicity moved to a root from one of its three nearest roots, or the
 /// two merged), as multiple as the best structure within θ, within the same work bound as
 /// over the reals. Each candidate is fitted by Gauss–Newton
