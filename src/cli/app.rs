@@ -62,14 +62,15 @@ pub enum Command {
     /// Square-free decomposition: exact (Yun over Q), or with --approx the approximate
     /// multiplicity structures (tolerance ladder) with the paper's remainder tolerance and a
     /// backward error each. Fields (--approx): q (default), f64, mpfr:BITS, ball:BITS,
-    /// ball-f64.
+    /// ball-f64; with --noise also complex-f64, complex-mpfr:BITS (I the imaginary unit).
     Sqf(super::SqfArgs),
     /// Exact factorisation over Q into irreducible factors with multiplicities, in any
     /// number of variables (univariate: Zassenhaus with subset or lattice recombination;
     /// multivariate: evaluation and Hensel lifting).
     Factor(super::FactorArgs),
     /// Greatest common divisor: exact over Q, or approximate with --tol. Fields (--tol): q
-    /// (default), f64, mpfr:BITS, ball:BITS, ball-f64.
+    /// (default), f64, mpfr:BITS, complex-f64, complex-mpfr:BITS (I the imaginary unit),
+    /// ball:BITS, ball-f64.
     Gcd(super::GcdArgs),
     /// Certified roots of a univariate polynomial: a disc for every root (or cluster) that
     /// provably contains it, with the number of correct digits. Fields: f64, mpfr:BITS

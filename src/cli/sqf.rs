@@ -11,7 +11,10 @@
 //!   `mpfr:BITS` (`--prec BITS`), `ball:BITS` or `ball-f64` in that field.
 //! * `gcd A B [--tol T] [--field FIELD | --prec BITS] [--json]` — without `--tol` the exact
 //!   GCD over Q (any number of variables); with `--tol` the approximate GCD of univariate
-//!   inputs, over Q by default or in the field given.
+//!   inputs, over Q by default or in the field given (`complex-f64`, `complex-mpfr:BITS`
+//!   read `I` as the imaginary unit).
+//! * `sqf --approx --noise θ --field complex-f64 | complex-mpfr:BITS` — the structure at a
+//!   noise level of a polynomial with complex coefficients (`I` the imaginary unit).
 //!
 //! Numbers that may exceed the f64 range are JSON strings.
 
@@ -41,7 +44,8 @@ use rug::{Float, Rational};
 use serde_json::Value;
 
 /// The command-line arguments of `sqf`. Fields (with `--approx` only): q (the default), f64,
-/// mpfr:BITS (`--prec BITS`), ball:BITS or ball-f64.
+/// mpfr:BITS (`--prec BITS`), ball:BITS or ball-f64; with `--noise` also complex-f64 and
+/// complex-mpfr:BITS (`I` the imaginary unit).
 #[derive(clap::Args, Clone, Debug)]
 pub struct SqfArgs {
     /// The polynomial: EXPR or `--file F`.
