@@ -120,8 +120,8 @@ impl NoisyStructure {
         self.iterations
     }
 
-    /// The candidate generator that found it: ``gcd-chain-G``, ``residues``, ``ladder`` or
-    /// ``simple``.
+    /// The candidate generator that found it: ``gcd-chain-G``, ``residues``, ``ladder``,
+    /// ``split``, ``repartition``, ``transfer``, ``clusters`` or ``simple``.
     #[getter]
     fn source(&self) -> String {
         self.source.clone()
