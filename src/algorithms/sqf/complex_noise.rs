@@ -148,9 +148,9 @@ pub fn squarefree_at_noise_complex<K: LsqField>(
             .unwrap_or(std::cmp::Ordering::Equal)
     };
     fits.sort_by(by_error);
-    // the neighbours of the most multiple structures fitted: a root given to the wrong one
-    // of two nearby clusters ([7, 7, 4, 2] for [8, 6, 4, 2]) or two clusters that are one;
-    // closest seed first, only proposals as multiple as the best structure within θ
+    // the neighbours of the closest structures fitted: a root given to the wrong one of two
+    // nearby clusters ([7, 7, 4, 2] for [8, 6, 4, 2]) or two clusters that are one; closest
+    // seed first, only proposals as multiple as the best structure within θ
     let mut seeded: Vec<Vec<usize>> = Vec::new();
     let mut fitted = 0;
     let max_neighbours = NEIGHBOUR_WORK / ((n + 1) * (n + 1));
