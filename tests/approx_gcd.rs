@@ -3,6 +3,8 @@
 
 mod common;
 
+use common::Lcg;
+
 use hensel_lab::algorithms::approx_gcd::{
     ApproxGcdOptions, Weights, approx_gcd, approx_gcd_of_degree,
 };
@@ -20,18 +22,6 @@ fn from_roots(roots: &[Rational]) -> DensePoly<RationalField> {
         p = p.mul(&DensePoly::new(q, vec![Rational::from(-r), q.one()]));
     }
     p
-}
-
-/// A deterministic sequence in [−1, 1].
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
-    }
 }
 
 /// Every coefficient multiplied by `1 + eta·r`, `r ∈ [−1, 1]`, exactly over Q.

@@ -9,6 +9,8 @@
 
 mod common;
 
+use common::Lcg;
+
 use hensel_lab::algorithms::approx_gcd::{ApproxGcdOptions, Weights, approx_gcd};
 use hensel_lab::algorithms::sqf::{NoiseOptions, squarefree_at_noise_complex};
 use hensel_lab::domain::{ComplexF64Field, ComplexMpfrField, F64Field, Magnitude};
@@ -16,18 +18,6 @@ use hensel_lab::poly::DensePoly;
 use num_complex::Complex64 as C;
 use proptest::prelude::*;
 use rug::{Complex, Float};
-
-/// A deterministic sequence in [−1, 1].
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
-    }
-}
 
 /// The coefficients of `∏ (x − z)^m`, low degree first, in f64.
 fn poly_of_roots(roots: &[(C, usize)]) -> Vec<C> {

@@ -10,6 +10,8 @@
 
 mod common;
 
+use common::Lcg;
+
 use hensel_lab::algorithms::approx_gcd::Weights;
 use hensel_lab::algorithms::gcd::{
     content_multi_q, gcd_modular, gcd_multi_q, squarefree_yun, squarefree_yun_modular,
@@ -63,18 +65,6 @@ fn read_data(name: &str) -> DensePoly<RationalField> {
     let path = format!("{}/data/bench/t3/{name}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(path).expect("benchmark file");
     dense(&parse_exact(&text).expect("parses"), "x")
-}
-
-/// A deterministic sequence in [−1, 1].
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
-    }
 }
 
 fn noisy(p: &DensePoly<RationalField>, eta: f64, rng: &mut Lcg) -> DensePoly<RationalField> {

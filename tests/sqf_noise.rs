@@ -14,6 +14,10 @@
 //! four levels); `HENSEL_TEST_CASES` ≥ 200 runs every family at 1e-14, 1e-12, 1e-10, 1e-8
 //! with three seeds each.
 
+mod common;
+
+use common::Lcg;
+
 use hensel_lab::algorithms::sqf::{
     NoiseOptions, noise_precision, squarefree_at_noise, squarefree_at_noise_mpfr,
 };
@@ -131,18 +135,6 @@ fn construct(roots: &[Root]) -> DensePoly<RationalField> {
         p = p.mul(&f.pow(r.mult as u64));
     }
     p
-}
-
-/// A deterministic sequence in [−1, 1] (a 64-bit LCG, the high 53 bits).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
-    }
 }
 
 /// Every coefficient times `1 + θ·r`, `r` uniform in [−1, 1] (exactly, over Q).

@@ -210,3 +210,18 @@ pub fn ten_pow(k: i64) -> Rational {
     )));
     if k >= 0 { p } else { p.recip() }
 }
+
+/// A deterministic sequence in [−1, 1] (a 64-bit LCG, the high 53 bits): seeded noise for
+/// the tests.
+pub struct Lcg(pub u64);
+
+impl Lcg {
+    /// The next value in [−1, 1].
+    pub fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
+    }
+}

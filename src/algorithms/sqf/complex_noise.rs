@@ -8,9 +8,11 @@
 
 use super::noise::{
     COARSE_MARGIN, CandidateSource, NEIGHBOUR_SEEDS, NEIGHBOUR_WORK, NoiseOptions, NoiseSqf,
-    NoisyStructure, SEED_MAX_BACKWARD_ERROR, best_within, gcd_candidates,
+    NoisyStructure, SEED_MAX_BACKWARD_ERROR, also_within, best_within, by_error, gcd_candidates,
+    keep_best,
 };
 use super::refine::{PejorativeFit, exact_parts, refine_structure, roots_of_factors};
+use super::structure::factor_from_roots;
 use super::{Centre, finite_of_degree_two};
 use crate::algorithms::linalg::{LsqField, LsqQr, RealOf, Snap, conv, rounding_floor};
 use crate::algorithms::roots::{RootOptions, roots_exact_complex_with};
@@ -98,17 +100,10 @@ pub fn squarefree_at_noise_complex<K: LsqField>(
             Err(Error::InvalidInput(_)) => return Ok(()),
             Err(e) => return Err(e),
         };
-        let s = fitted_structure(&target, p, fit, source, opts, accept)?;
-        match fits.iter_mut().find(|f| f.structure == s.structure) {
-            Some(f) => {
-                if s.backward_error < f.backward_error {
-                    let first = f.source;
-                    *f = s;
-                    f.source = first;
-                }
-            }
-            None => fits.push(s),
-        }
+        keep_best(
+            fits,
+            fitted_structure(&target, p, fit, source, opts, accept)?,
+        );
         Ok(())
     };
     // the GCD chains and the residues decide numerical ranks against θ: in complex f64 when
@@ -142,11 +137,6 @@ pub fn squarefree_at_noise_complex<K: LsqField>(
             consider(&init, source, &mut fits)?;
         }
     }
-    let by_error = |a: &NoisyStructure<K>, b: &NoisyStructure<K>| {
-        a.backward_error
-            .partial_cmp(&b.backward_error)
-            .unwrap_or(std::cmp::Ordering::Equal)
-    };
     fits.sort_by(by_error);
     // the neighbours of the closest structures fitted: a root given to the wrong one of two
     // nearby clusters ([7, 7, 4, 2] for [8, 6, 4, 2]) or two clusters that are one; closest
@@ -204,14 +194,7 @@ pub fn squarefree_at_noise_complex<K: LsqField>(
             fitted_structure(&target, p, fit, CandidateSource::Simple, opts, accept)?
         }
     };
-    let also_within_noise = if answer.excess() > 0 {
-        fits.iter()
-            .filter(|f| f.excess() == answer.excess() && f.backward_error <= accept)
-            .map(|f| f.structure.clone())
-            .collect()
-    } else {
-        Vec::new()
-    };
+    let also_within_noise = also_within(&fits, &answer, accept);
     Ok(NoiseSqf {
         noise: opts.noise,
         working: target,
@@ -531,30 +514,10 @@ fn factors_of_clusters<K: LsqField>(
     for (z, m) in clusters {
         by_size.entry(*m).or_default().push(z.clone());
     }
-    let mut out = Vec::new();
-    for (m, zs) in by_size {
-        let prec = zs[0].prec().0;
-        let mut c = vec![Complex::with_val(prec, 1)];
-        for z in &zs {
-            let mut next = vec![Complex::new(prec); c.len() + 1];
-            for (i, a) in c.iter().enumerate() {
-                next[i + 1] += a;
-                next[i] -= Complex::with_val(prec, a * z);
-            }
-            c = next;
-        }
-        let coeffs = c
-            .iter()
-            .map(|a| match (a.real().to_rational(), a.imag().to_rational()) {
-                (Some(re), Some(im)) => field.from_rational_parts(&re, &im),
-                _ => Err(Error::NotRepresentable(
-                    "a non-finite root of the data".into(),
-                )),
-            })
-            .collect::<Result<Vec<_>>>()?;
-        out.push((DensePoly::new(field.clone(), coeffs), m));
-    }
-    Ok(out)
+    by_size
+        .into_iter()
+        .map(|(m, zs)| Ok((factor_from_roots(field, &zs)?, m)))
+        .collect()
 }
 
 /// The distinct roots of the fitted factors with their multiplicities ([`roots_of_factors`]),

@@ -279,17 +279,10 @@ pub fn squarefree_at_noise<F: RealField>(
             Err(Error::InvalidInput(_)) => return Ok(()),
             Err(e) => return Err(e),
         };
-        let s = fitted_structure(&target, p, fit, source, opts, accept)?;
-        match fits.iter_mut().find(|f| f.structure == s.structure) {
-            Some(f) => {
-                if s.backward_error < f.backward_error {
-                    let first = f.source;
-                    *f = s;
-                    f.source = first;
-                }
-            }
-            None => fits.push(s),
-        }
+        keep_best(
+            fits,
+            fitted_structure(&target, p, fit, source, opts, accept)?,
+        );
         Ok(())
     };
     // the GCD chains and the residues decide numerical ranks against θ: in f64 when θ is far
@@ -336,11 +329,6 @@ pub fn squarefree_at_noise<F: RealField>(
             consider(&init, source, &mut fits)?;
         }
     }
-    let by_error = |a: &NoisyStructure<F>, b: &NoisyStructure<F>| {
-        a.backward_error
-            .partial_cmp(&b.backward_error)
-            .unwrap_or(std::cmp::Ordering::Equal)
-    };
     fits.sort_by(by_error);
     // the neighbours of the closest structures: multiple roots closer than the GCDs resolve
     // (a 10- and a 5-fold root 1e-3 apart) come out merged ([15, 4]) or with their
@@ -411,14 +399,7 @@ pub fn squarefree_at_noise<F: RealField>(
             fitted_structure(&target, p, fit, CandidateSource::Simple, opts, accept)?
         }
     };
-    let also_within_noise = if answer.excess() > 0 {
-        fits.iter()
-            .filter(|f| f.excess() == answer.excess() && f.backward_error <= accept)
-            .map(|f| f.structure.clone())
-            .collect()
-    } else {
-        Vec::new()
-    };
+    let also_within_noise = also_within(&fits, &answer, accept);
     Ok(NoiseSqf {
         noise: opts.noise,
         working: target,
@@ -431,6 +412,47 @@ pub fn squarefree_at_noise<F: RealField>(
         ladder,
         precision_bits: field.precision_bits(),
     })
+}
+
+/// Adds the fit `s` to `fits`, or replaces the fit of the same structure when `s` is closer
+/// (keeping the source that first reached the structure).
+pub(super) fn keep_best<F: LsqField>(fits: &mut Vec<NoisyStructure<F>>, s: NoisyStructure<F>) {
+    match fits.iter_mut().find(|f| f.structure == s.structure) {
+        Some(f) => {
+            if s.backward_error < f.backward_error {
+                let first = f.source;
+                *f = s;
+                f.source = first;
+            }
+        }
+        None => fits.push(s),
+    }
+}
+
+/// Ascending backward error.
+pub(super) fn by_error<F: LsqField>(
+    a: &NoisyStructure<F>,
+    b: &NoisyStructure<F>,
+) -> std::cmp::Ordering {
+    a.backward_error
+        .partial_cmp(&b.backward_error)
+        .unwrap_or(std::cmp::Ordering::Equal)
+}
+
+/// The structures of `fits` with as many distinct roots as `answer` (a multiple one) that lie
+/// within `accept` too ([`NoiseSqf::also_within_noise`]); empty for an all-simple answer.
+pub(super) fn also_within<F: LsqField>(
+    fits: &[NoisyStructure<F>],
+    answer: &NoisyStructure<F>,
+    accept: Magnitude,
+) -> Vec<Vec<usize>> {
+    if answer.excess() == 0 {
+        return Vec::new();
+    }
+    fits.iter()
+        .filter(|f| f.excess() == answer.excess() && f.backward_error <= accept)
+        .map(|f| f.structure.clone())
+        .collect()
 }
 
 /// Backward errors within this fraction above the smallest one count as equal when

@@ -327,14 +327,24 @@ pub fn squarefree_at_noise_of_exact<F: RealField + ConvertExact>(
         4,
         1,
     )?;
-    let (theta, source) = match (noise, decimal) {
-        (Some(t), _) => (t, NoiseSource::Given),
-        (None, Some((t, d))) => (t, NoiseSource::DecimalDigits(d)),
-        (None, None) => (field.unit_roundoff(), NoiseSource::Roundoff),
-    };
+    let (theta, source) = resolve_noise(noise, decimal, field.unit_roundoff());
     let mut o = *opts;
     o.noise = theta;
     Ok((squarefree_at_noise(&p.change_field(field)?, &o)?, source))
+}
+
+/// The noise level and where it came from: given, else from the input's decimals, else the
+/// working field's unit roundoff `roundoff`.
+fn resolve_noise(
+    noise: Option<Magnitude>,
+    decimal: Option<(Magnitude, u32)>,
+    roundoff: Magnitude,
+) -> (Magnitude, NoiseSource) {
+    match (noise, decimal) {
+        (Some(t), _) => (t, NoiseSource::Given),
+        (None, Some((t, d))) => (t, NoiseSource::DecimalDigits(d)),
+        (None, None) => (roundoff, NoiseSource::Roundoff),
+    }
 }
 
 /// The structure at a noise level ([`squarefree_at_noise_complex`]) of the exact `p` in a
@@ -374,11 +384,7 @@ pub fn squarefree_at_noise_complex_of_exact<K: LsqField>(
         4,
         1,
     )?;
-    let (theta, source) = match (noise, decimal) {
-        (Some(t), _) => (t, NoiseSource::Given),
-        (None, Some((t, d))) => (t, NoiseSource::DecimalDigits(d)),
-        (None, None) => (field.unit_roundoff(), NoiseSource::Roundoff),
-    };
+    let (theta, source) = resolve_noise(noise, decimal, field.unit_roundoff());
     let mut o = *opts;
     o.noise = theta;
     Ok((squarefree_at_noise_complex(&d, &o)?, source, var))

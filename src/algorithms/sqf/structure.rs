@@ -120,28 +120,35 @@ fn residue_structure<F: LsqField>(
     }
     let mut out = Vec::new();
     for (k, zs) in groups {
-        // ∏ (x − z): over a real field conjugate roots share their residue, so the product
-        // is real (its imaginary parts are rounding)
-        let mut c = vec![Complex::with_val(prec, 1)];
-        for z in &zs {
-            let mut next = vec![Complex::new(prec); c.len() + 1];
-            for (i, a) in c.iter().enumerate() {
-                next[i + 1] += a;
-                next[i] -= Complex::with_val(prec, a * z);
-            }
-            c = next;
-        }
-        let coeffs = c
-            .iter()
-            .map(|a| match (a.real().to_rational(), a.imag().to_rational()) {
-                (Some(re), Some(_)) if !field.is_complex() => Ok(field.from_rational(&re)),
-                (Some(re), Some(im)) => field.from_rational_parts(&re, &im),
-                _ => Err(Error::NotRepresentable("a non-finite root".into())),
-            })
-            .collect::<Result<Vec<_>>>()?;
-        out.push((DensePoly::new(field.clone(), coeffs), k));
+        // over a real field conjugate roots share their residue, so the product is real
+        out.push((factor_from_roots(&field, &zs)?, k));
     }
     Ok(Some(out))
+}
+
+/// `∏ (x − z)` over the roots `zs` (MPC, at least one), in `field`: over a real field the
+/// real parts of the coefficients (the roots come in conjugate pairs, the imaginary parts are
+/// rounding), over a complex field both parts, each rounded once.
+pub(super) fn factor_from_roots<F: LsqField>(field: &F, zs: &[Complex]) -> Result<DensePoly<F>> {
+    let prec = zs.first().map_or(64, |z| z.prec().0);
+    let mut c = vec![Complex::with_val(prec, 1)];
+    for z in zs {
+        let mut next = vec![Complex::new(prec); c.len() + 1];
+        for (i, a) in c.iter().enumerate() {
+            next[i + 1] += a;
+            next[i] -= Complex::with_val(prec, a * z);
+        }
+        c = next;
+    }
+    let coeffs = c
+        .iter()
+        .map(|a| match (a.real().to_rational(), a.imag().to_rational()) {
+            (Some(re), Some(_)) if !field.is_complex() => Ok(field.from_rational(&re)),
+            (Some(re), Some(im)) => field.from_rational_parts(&re, &im),
+            _ => Err(Error::NotRepresentable("a non-finite root".into())),
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(DensePoly::new(field.clone(), coeffs))
 }
 
 /// Zeng's GCD chain of [`detect_structure`] (the tolerance the same at every level).
