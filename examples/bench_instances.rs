@@ -19,10 +19,11 @@ use hensel_lab::algorithms::gcd::{
     squarefree_yun_modular,
 };
 use hensel_lab::algorithms::hensel::{HenselLift, hensel_lift};
+use hensel_lab::algorithms::hensel_modular::hensel_lift_zp;
 use hensel_lab::algorithms::roots::roots_exact;
 use hensel_lab::algorithms::sqf::{SqfOptions, approx_squarefree};
 use hensel_lab::domain::{
-    ConvertExact, F64Field, MpfrField, NumericField, RationalField, ZeroTest,
+    ConvertExact, F64Field, MpfrField, NumericField, RationalField, ZeroTest, word_primes,
 };
 use hensel_lab::matrix::charpoly::{charpoly_berkowitz, charpoly_modular, charpoly_q};
 use hensel_lab::matrix::minors::charpoly_minors_q;
@@ -541,6 +542,26 @@ fn t7(o: &Opts) {
         info2["product_exact"] = json!(product_exact && same);
         emit(name, "hensel_lift (Q, images given)", &times, inner, info2);
         let exact = &lift.factors;
+        // the same lift over Z/p, p the largest word prime (the first the lift over Q uses)
+        let zp = word_primes().next().expect("a word prime");
+        let to_zp = |c: &Rational| zp.from_rational(c).expect("integer coefficients");
+        let fp = f.map(&zp, to_zp);
+        let gp: Vec<_> = g0.iter().map(|g| g.map(&zp, to_zp)).collect();
+        let (times, inner, lp) = time(o, || hensel_lift_zp(&fp, "x", &params, &gp, k).unwrap());
+        let matches_q = lp.iter().zip(exact).all(|(a, b)| {
+            a.sub(&b.with_vars(a.vars()).unwrap().map(&zp, to_zp))
+                .is_zero()
+        });
+        let mut info_zp = info.clone();
+        info_zp["modulus"] = json!(zp.modulus());
+        info_zp["matches_q"] = json!(matches_q);
+        emit(
+            name,
+            "hensel_lift_zp (Z/p, images given)",
+            &times,
+            inner,
+            info_zp,
+        );
         let numeric = |method: &str,
                        times: Vec<f64>,
                        inner: usize,

@@ -315,7 +315,11 @@ def run_hensel(args):
             note = f"{len(res['factors'])} factors"
         elif task == "T7":
             terms = "+".join(str(t) for t in res["factor_terms"])
-            if "max_error" in res:
+            if "modulus" in res:
+                # the lift over Z/p: ok = it is the lift over Q reduced modulo p
+                ok = bool(res["matches_q"])
+                note = f"k = {res['order']}; p = {res['modulus']}; {terms} terms; the lift over Q mod p" if ok else "≠ the lift over Q mod p"
+            elif "max_error" in res:
                 # a floating-point lift: ok = every coefficient rounds to the exact one
                 ok = bool(res["rounds_to_exact"])
                 lifted = "+".join(str(t) for t in res["lifted_terms"])
@@ -971,8 +975,14 @@ TARGETS = [
      ["pari", "mpsolve-s-nostartup", "mpsolve-u-nostartup"], 1.0),
     ("charpoly over Q[a,b,c] (best of PARI, Singular, FLINT-based Berkowitz)", ["charpoly_sparse9", "charpoly_dense9", "charpoly_dense16"], ["pari", "singular", "flint-mpoly-berkowitz"], 0.8),
     ("truncated trivariate multiplication (FLINT graded, Singular jet)", ["series_d10", "series_d20", "series_d40"], ["flint-graded", "singular"], 1.0),
-    # issue 19: F(x,0) factored and lifted over Q against FLINT's whole factorisation of F
-    ("Hensel construction over Q ≤ 0.5× FLINT's factor time (fmpz_mpoly.factor)", LIFT_INSTANCES, ["flint"], 0.5,
+    # issue 19: the lift of the given images over Q and over Z/p against FLINT's whole
+    # factorisation of F (the issue's target), and the construction from F (F(x,0) factored,
+    # then lifted) against the same, a stricter comparison
+    ("Hensel lift over Q, images given, ≤ 0.5× FLINT's factor time (fmpz_mpoly.factor)", LIFT_INSTANCES, ["flint"], 0.5,
+     "hensel_lift (Q, images given)"),
+    ("Hensel lift over Z/p, images given, ≤ 0.5× FLINT's factor time (fmpz_mpoly.factor)", LIFT_INSTANCES, ["flint"], 0.5,
+     "hensel_lift_zp"),
+    ("Hensel construction from F over Q (F(x,0) factored, then lifted) ≤ 0.5× FLINT's factor time", LIFT_INSTANCES, ["flint"], 0.5,
      "factor_univariate_q(F(x,0)) + hensel_lift"),
 ]
 

@@ -21,9 +21,11 @@
 //! division (the approximate factorisation's defect) is reported, not lifted: this is the
 //! paper's construction of the cluster factor (4.15)–(4.16).
 
-use crate::domain::{Magnitude, NumericField, ZeroTest};
+use crate::domain::{Magnitude, NumericField, RationalField, ZeroTest};
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, Vars, u_degree};
+use std::any::Any;
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 
 /// `(g, s, t)` with `s·a + t·b = g`, g monic, by the extended Euclidean algorithm; remainders
@@ -141,20 +143,23 @@ impl<F: NumericField> HenselLift<F> {
     }
 }
 
-/// F over the variable list `[x, params…]`.
-fn in_main_and_params<F: NumericField>(
-    f: &MultiPoly<F>,
+/// F over the variable list `[x, params…]` (borrowed when it is over that list already).
+fn in_main_and_params<'a, F: NumericField>(
+    f: &'a MultiPoly<F>,
     x: &str,
     params: &[&str],
-) -> Result<(Vars, MultiPoly<F>)> {
+) -> Result<(Vars, Cow<'a, MultiPoly<F>>)> {
     let vars = Vars::new(std::iter::once(x).chain(params.iter().copied()))?;
+    if *f.vars() == vars {
+        return Ok((vars, Cow::Borrowed(f)));
+    }
     let f = f.with_vars(&vars).map_err(|_| {
         Error::invalid(format!(
             "F contains variables other than {x} and the parameters {}; give their values first",
             params.join(", ")
         ))
     })?;
-    Ok((vars, f))
+    Ok((vars, Cow::Owned(f)))
 }
 
 fn product_truncated<F: NumericField>(
@@ -244,14 +249,21 @@ pub fn hensel_lift<F: NumericField>(
     )?;
     let ring = f.ring().clone();
     let (vars, f) = in_main_and_params(f, x, params)?;
-    let u = f.to_univariate(0);
-    let lead = u.leading();
-    if !lead.is_constant() {
+    // F's degree in X, its leading coefficient's dependence on the parameters, and F(X, 0),
+    // from its terms
+    let n = f.terms().map(|(e, _)| e[0]).max().unwrap_or(0);
+    if f.terms().any(|(e, _)| e[0] == n && u_degree(e) > 0) {
         return Err(Error::invalid(format!(
             "the leading coefficient of F in {x} depends on the parameters; the construction needs a constant one"
         )));
     }
-    let f0 = u.at_params_zero();
+    let mut f0 = vec![ring.zero(); n as usize + 1];
+    for (e, c) in f.terms() {
+        if u_degree(e) == 0 {
+            f0[e[0] as usize] = c.clone();
+        }
+    }
+    let f0 = DensePoly::new(ring.clone(), f0);
     let mut prod0 = DensePoly::constant(ring.clone(), ring.one());
     for g in factors {
         prod0 = prod0.mul(g);
@@ -275,7 +287,59 @@ pub fn hensel_lift<F: NumericField>(
     hensel_lift_unchecked(&f, &vars, factors, order, test, defect.norm_max())
 }
 
+/// Over Q with the exact zero test, the lift by word-size primes
+/// ([`super::hensel_modular::hensel_lift_q_modular`], the same result, proven); `None` for
+/// other fields and for the inputs that construction declines.
+fn lift_over_q_by_primes<F: NumericField>(
+    f: &MultiPoly<F>,
+    vars: &Vars,
+    factors: &[DensePoly<F>],
+    order: u32,
+    test: &ZeroTest,
+    initial_defect: Magnitude,
+) -> Result<Option<HenselLift<F>>> {
+    if !test.is_exact() {
+        return Ok(None);
+    }
+    let Some(fq) = (f as &dyn Any).downcast_ref::<MultiPoly<RationalField>>() else {
+        return Ok(None);
+    };
+    let images: Option<Vec<DensePoly<RationalField>>> = factors
+        .iter()
+        .map(|g| {
+            (g as &dyn Any)
+                .downcast_ref::<DensePoly<RationalField>>()
+                .cloned()
+        })
+        .collect();
+    let Some(images) = images else {
+        return Ok(None);
+    };
+    let Some(mut lift) = super::hensel_modular::hensel_lift_q_modular(fq, vars, &images, order)?
+    else {
+        return Ok(None);
+    };
+    lift.initial_defect = initial_defect;
+    let lift: Box<dyn Any> = Box::new(lift);
+    Ok(lift.downcast::<HenselLift<F>>().ok().map(|b| *b))
+}
+
 fn hensel_lift_unchecked<F: NumericField>(
+    f: &MultiPoly<F>,
+    vars: &Vars,
+    factors: &[DensePoly<F>],
+    order: u32,
+    test: &ZeroTest,
+    initial_defect: Magnitude,
+) -> Result<HenselLift<F>> {
+    if let Some(lift) = lift_over_q_by_primes(f, vars, factors, order, test, initial_defect)? {
+        return Ok(lift);
+    }
+    hensel_lift_sparse(f, vars, factors, order, test, initial_defect)
+}
+
+/// The construction on sparse polynomials over any field (module documentation).
+fn hensel_lift_sparse<F: NumericField>(
     f: &MultiPoly<F>,
     vars: &Vars,
     factors: &[DensePoly<F>],

@@ -8,6 +8,7 @@ pub mod factor;
 pub mod gcd;
 pub mod hensel;
 pub mod hensel_factors;
+pub mod hensel_modular;
 pub mod hensel_request;
 pub mod hensel_series_request;
 pub mod linalg;

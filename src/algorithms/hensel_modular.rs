@@ -1,0 +1,1031 @@
+//! The Hensel construction over Z/p on dense arrays of residues, and over Q by word-size
+//! primes: the lift modulo several primes, Chinese remaindering, rational reconstruction and
+//! a proof that the reconstructed factors are the lift over Q.
+//!
+//! # Why
+//! Over Q the construction of [`super::hensel`] computes with reduced fractions: every
+//! product and sum reduces by a GCD, and its interpolation polynomials `Wi` carry numerators
+//! and denominators of 60–100 bits even when the lifted factors have one-digit integer
+//! coefficients. Modulo a word prime p the same steps are one Montgomery product each, on
+//! flat arrays (one x-polynomial of fixed length per monomial in the parameters), with no
+//! allocation in the inner loops.
+//!
+//! # The lift modulo p ([`hensel_lift_zp`])
+//! The steps are those of [`super::hensel::hensel_lift`]: at step k the degree-k part of
+//! `∏ Gj` (an incremental product of homogeneous parts: `P_m = G_0···G_m` at degree k is
+//! `Σ_t P_(m−1),t · G_m,(k−t)`), `ΔF_k = F_k − (∏ Gj)_k`, and the corrections
+//! `Gi,k = rem(Wi·ΔF_k, Gi⁽⁰⁾)`, applied as a precomputed `deg Gi⁽⁰⁾ × deg F` matrix. After the
+//! corrections `P_m,k` is completed by `Σ_(i≤m) Gi,k · ∏_(j≤m, j≠i) Gj⁽⁰⁾` (univariate
+//! products), not recomputed.
+//!
+//! # The lift over Q ([`hensel_lift_q_modular`])
+//! For word primes p not dividing a denominator of F or of the images, nor their leading
+//! coefficients, and for which the images stay coprime, the lift modulo p is the image of
+//! the lift over Q (both are unique). The images of the corrections are combined by Chinese
+//! remaindering (Garner) and each coefficient is recovered by rational reconstruction
+//! (Wang's half-extended Euclid: `a ≡ n/d (mod M)` with `|n|, d ≤ √(M/2)`). The candidate
+//! `Ci` is then **proven**, not trusted:
+//! - its degree-0 parts are the images themselves and its corrections have degree < `deg Gi⁽⁰⁾`
+//!   in X, by construction;
+//! - with `Di` the common denominator of `Ci`, `d_F` that of F and `Δ = d_F·∏(Di·Ci) −
+//!   (∏Di)·(d_F·F)` truncated at the order reached, every coefficient of the integer
+//!   polynomial Δ is divisible by every prime used (each image satisfies the congruence of the
+//!   lift modulo p) and so by their product M; if `M > d_F·∏‖Di·Ci‖₁ + (∏Di)·‖d_F·F‖∞`,
+//!   which bounds `|Δ|`, then Δ = 0: `∏ Ci ≡ F` to that order over Q, and by uniqueness `Ci`
+//!   is the lift over Q.
+//!
+//! The lift ends early, exactly, once the step k just taken is at least F's degree in the
+//! parameters and at least the sum of the factors' degrees: every later `ΔF_j` is then
+//! `F_j − (∏ Gi)_j = 0 − 0`, so every later correction is zero (an exact factorisation lifted
+//! to an order above its degree). Over Q the bound then covers the whole product, and the
+//! candidate's degrees are checked to add up to at most k, so that `∏ Ci = F` exactly.
+//!
+//! Reference for the approach (modular images, reconstruction, proof by a bound): K. O.
+//! Geddes, S. R. Czapor, G. Labahn, *Algorithms for Computer Algebra*, ch. 5–6 (1992).
+
+use super::hensel::HenselLift;
+use crate::domain::{Magnitude, RationalField, Ring, Zp, word_primes};
+use crate::error::{Error, Result};
+use crate::poly::{DensePoly, MultiPoly, Vars, u_degree};
+use rug::{Assign, Integer, Rational};
+use std::collections::HashMap;
+
+/// The largest number of parameter monomials (all monomials of total degree ≤ k in the
+/// parameters, `C(k + l, l)` for l parameters) the dense lift modulo p allocates for. Above
+/// it [`super::hensel::hensel_lift`] keeps its sparse construction over Q.
+pub const MODULAR_LIFT_MAX_MONOMIALS: usize = 1 << 20;
+
+/// How many word primes may be rejected (a denominator, a leading coefficient or the
+/// resultant of two images divisible by p) before the lift over Q gives up on primes and
+/// [`super::hensel::hensel_lift`] decides coprimality over Q itself. Each rejection divides
+/// one of finitely many fixed integers, so a good input meets few.
+const MAX_REJECTED_PRIMES: usize = 8;
+
+/// Above this dense key range (`(k + 1)^l`) the monomial index is a hash map, not a table.
+const DENSE_LOOKUP_MAX: u64 = 1 << 22;
+
+/// All monomials in l parameters of total degree ≤ k, graded (degree by degree), with an
+/// additive key `Σ e_j·(k + 1)^j` (the key of a product is the sum of the keys while its
+/// degree stays ≤ k) and the index of each key.
+struct ParamMonomials {
+    params: usize,
+    exps: Vec<u32>,
+    keys: Vec<u64>,
+    /// `start[d]..start[d + 1]`: the monomials of degree d.
+    start: Vec<usize>,
+    lookup: KeyLookup,
+}
+
+enum KeyLookup {
+    Table(Vec<u32>),
+    Hashed(HashMap<u64, u32>),
+}
+
+impl ParamMonomials {
+    /// `None` when there are more than [`MODULAR_LIFT_MAX_MONOMIALS`] or the keys do not fit
+    /// a `u64`.
+    fn new(params: usize, order: usize) -> Option<Self> {
+        let base = order as u64 + 1;
+        let range = base.checked_pow(params as u32)?;
+        let mut count: u128 = 1; // C(order + params, params)
+        for j in 0..params as u128 {
+            count = count * (order as u128 + j + 1) / (j + 1);
+            if count > MODULAR_LIFT_MAX_MONOMIALS as u128 {
+                return None;
+            }
+        }
+        let mut exps = Vec::with_capacity(count as usize * params);
+        let mut start = vec![0];
+        let mut e = vec![0u32; params];
+        for d in 0..=order {
+            compositions(&mut e, 0, d as u32, &mut exps);
+            start.push(exps.len() / params.max(1) + usize::from(params == 0 && d == 0));
+        }
+        let n = start[order + 1];
+        let keys: Vec<u64> = (0..n)
+            .map(|i| {
+                exps[i * params..(i + 1) * params]
+                    .iter()
+                    .rev()
+                    .fold(0u64, |acc, &x| acc * base + u64::from(x))
+            })
+            .collect();
+        let lookup = if range <= DENSE_LOOKUP_MAX {
+            let mut t = vec![u32::MAX; range as usize];
+            for (i, &k) in keys.iter().enumerate() {
+                t[k as usize] = i as u32;
+            }
+            KeyLookup::Table(t)
+        } else {
+            KeyLookup::Hashed(
+                keys.iter()
+                    .enumerate()
+                    .map(|(i, &k)| (k, i as u32))
+                    .collect(),
+            )
+        };
+        Some(ParamMonomials {
+            params,
+            exps,
+            keys,
+            start,
+            lookup,
+        })
+    }
+
+    fn count(&self) -> usize {
+        *self.start.last().unwrap_or(&0)
+    }
+
+    fn of_degree(&self, d: usize) -> std::ops::Range<usize> {
+        self.start[d]..self.start[d + 1]
+    }
+
+    fn exps(&self, i: usize) -> &[u32] {
+        &self.exps[i * self.params..(i + 1) * self.params]
+    }
+
+    /// The index of the monomial with this key (a monomial of degree ≤ k).
+    #[inline]
+    fn index(&self, key: u64) -> usize {
+        match &self.lookup {
+            KeyLookup::Table(t) => t[key as usize] as usize,
+            KeyLookup::Hashed(h) => h[&key] as usize,
+        }
+    }
+
+    /// The index of an exponent vector, `None` above degree k.
+    fn index_of(&self, e: &[u32]) -> Option<usize> {
+        let d: u64 = e.iter().map(|&x| u64::from(x)).sum();
+        if d as usize + 1 >= self.start.len() {
+            return None;
+        }
+        let base = self.start.len() as u64 - 1;
+        Some(
+            self.index(
+                e.iter()
+                    .rev()
+                    .fold(0u64, |acc, &x| acc * base + u64::from(x)),
+            ),
+        )
+    }
+}
+
+/// Appends every exponent vector with `e[..at]` fixed and `e[at..]` summing to `left`.
+fn compositions(e: &mut [u32], at: usize, left: u32, out: &mut Vec<u32>) {
+    if at + 1 >= e.len() {
+        if let Some(last) = e.last_mut() {
+            *last = left;
+            out.extend_from_slice(e);
+        }
+        return;
+    }
+    for x in (0..=left).rev() {
+        e[at] = x;
+        compositions(e, at + 1, left - x, out);
+    }
+    e[at] = 0;
+}
+
+/// A polynomial in X and the parameters as one x-polynomial of fixed length per parameter
+/// monomial of degree ≥ 1 (Montgomery residues), its degree-0 part apart (one longer), the
+/// monomials of each degree whose polynomial is not zero, and each polynomial's length up to
+/// its last nonzero coefficient (products skip the zero tails: on factors dense in total
+/// degree, as the cluster factors and the benchmark's, the x-degree falls with the degree in
+/// the parameters).
+struct Graded {
+    len: usize,
+    zero: Vec<u64>,
+    data: Vec<u64>,
+    nonzero: Vec<Vec<u32>>,
+    lens: Vec<u32>,
+}
+
+impl Graded {
+    fn new(zero: Vec<u64>, len: usize, mons: &ParamMonomials) -> Self {
+        Graded {
+            len,
+            zero,
+            data: vec![0; mons.count() * len],
+            nonzero: vec![Vec::new(); mons.start.len() - 1],
+            lens: vec![0; mons.count()],
+        }
+    }
+
+    #[inline]
+    fn poly(&self, mono: usize) -> &[u64] {
+        if mono == 0 {
+            &self.zero
+        } else {
+            let at = mono * self.len;
+            &self.data[at..at + self.lens[mono] as usize]
+        }
+    }
+
+    fn poly_mut(&mut self, mono: usize) -> &mut [u64] {
+        &mut self.data[mono * self.len..(mono + 1) * self.len]
+    }
+
+    /// The monomials of degree d (≥ 1) with a nonzero polynomial and their lengths, found
+    /// again.
+    fn rescan(&mut self, mons: &ParamMonomials, d: usize) {
+        let len = self.len;
+        let mut nonzero = std::mem::take(&mut self.nonzero[d]);
+        nonzero.clear();
+        for i in mons.of_degree(d) {
+            let c = &self.data[i * len..(i + 1) * len];
+            let l = c.iter().rposition(|&x| x != 0).map_or(0, |j| j + 1);
+            self.lens[i] = l as u32;
+            if l > 0 {
+                nonzero.push(i as u32);
+            }
+        }
+        self.nonzero[d] = nonzero;
+    }
+
+    /// The monomial indices of degree d with a nonzero polynomial (degree 0: the constant
+    /// monomial).
+    fn nonzero_of(&self, d: usize) -> &[u32] {
+        if d == 0 { &[0] } else { &self.nonzero[d] }
+    }
+
+    /// The highest degree with a nonzero part.
+    fn degree(&self) -> usize {
+        (1..self.nonzero.len())
+            .rev()
+            .find(|&d| !self.nonzero[d].is_empty())
+            .unwrap_or(0)
+    }
+}
+
+/// `dst += a·b` over Z/p (schoolbook; `dst` is long enough).
+#[inline]
+fn add_product(zp: &Zp, dst: &mut [u64], a: &[u64], b: &[u64]) {
+    for (i, x) in a.iter().enumerate() {
+        if *x == 0 {
+            continue;
+        }
+        for (d, y) in dst[i..].iter_mut().zip(b) {
+            *d = zp.add(d, &zp.mul(x, y));
+        }
+    }
+}
+
+fn poly_mul(zp: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
+    let mut out = vec![0; a.len() + b.len() - 1];
+    add_product(zp, &mut out, a, b);
+    out
+}
+
+/// `s` with `s·h ≡ 1 (mod g)`, `deg s < deg g`; `None` when `gcd(h, g) ≠ 1` modulo p.
+fn inverse_mod(zp: &Zp, h: &[u64], g: &[u64]) -> Result<Option<Vec<u64>>> {
+    let poly = |c: &[u64]| DensePoly::new(*zp, c.to_vec());
+    let g = poly(g);
+    let (mut r0, mut r1) = (g.clone(), poly(h).div_rem(&g)?.1);
+    let (mut s0, mut s1) = (DensePoly::zero(*zp), DensePoly::constant(*zp, zp.one()));
+    while !r1.is_zero() {
+        let (q, r) = r0.div_rem(&r1)?;
+        let s2 = s0.sub(&q.mul(&s1));
+        r0 = std::mem::replace(&mut r1, r);
+        s0 = std::mem::replace(&mut s1, s2);
+    }
+    if r0.degree() != Some(0) {
+        return Ok(None);
+    }
+    let s = s0.scale(&zp.inv(&r0.leading())).div_rem(&g)?.1;
+    let mut c = s.into_coeffs();
+    c.resize(g.degree().unwrap_or(0), 0);
+    Ok(Some(c))
+}
+
+/// One lift problem modulo p: F's parts of degree 1..k in the parameters (x-polynomials of
+/// length n = deg F in X) and the images.
+struct ModularInput<'a> {
+    zp: Zp,
+    mons: &'a ParamMonomials,
+    /// F's degree in X.
+    n: usize,
+    /// `f_parts[mono·n + j]`: the coefficient of `X^j · mono`.
+    f_parts: Vec<u64>,
+    /// F's total degree in the parameters.
+    f_param_degree: usize,
+    images: Vec<Vec<u64>>,
+}
+
+/// The lifted factors modulo p: each a [`Graded`] (its degree-0 part is the image), and the
+/// order the lift reached (below the order asked for when every later correction is zero).
+struct ModularLift {
+    factors: Vec<Graded>,
+    reached: usize,
+}
+
+impl ModularInput<'_> {
+    /// The correction matrices: column j of `M_i` is `rem(W_i·X^j, G_i)`, row-major
+    /// (`m[row·n + j]`); `None` when the images are not coprime modulo p.
+    fn correction_matrices(&self) -> Result<Option<Vec<Vec<u64>>>> {
+        let zp = &self.zp;
+        let n = self.n;
+        let mut matrices = Vec::with_capacity(self.images.len());
+        for (i, gi) in self.images.iter().enumerate() {
+            let mut h = vec![zp.one()];
+            for (j, gj) in self.images.iter().enumerate() {
+                if j != i {
+                    h = poly_mul(zp, &h, gj);
+                }
+            }
+            let Some(mut col) = inverse_mod(zp, &h, gi)? else {
+                return Ok(None);
+            };
+            let d = gi.len() - 1;
+            let lc_inv = zp.inv(&gi[d]);
+            let mut m = vec![0u64; d * n];
+            for j in 0..n {
+                for (row, c) in col.iter().enumerate() {
+                    m[row * n + j] = *c;
+                }
+                // col ← X·col mod G_i
+                let top = zp.mul(&col[d - 1], &lc_inv);
+                for row in (1..d).rev() {
+                    col[row] = zp.sub(&col[row - 1], &zp.mul(&top, &gi[row]));
+                }
+                col[0] = zp.neg(&zp.mul(&top, &gi[0]));
+            }
+            matrices.push(m);
+        }
+        Ok(Some(matrices))
+    }
+
+    /// The lift modulo p to order `stop` (≤ k, the order the monomials were made for),
+    /// reporting each step as `task` ([`crate::progress`]); `None` when the images are not
+    /// coprime modulo p.
+    fn lift(&self, stop: usize, task: &str) -> Result<Option<ModularLift>> {
+        let zp = &self.zp;
+        let mons = self.mons;
+        let n = self.n;
+        let r = self.images.len();
+        let Some(matrices) = self.correction_matrices()? else {
+            return Ok(None);
+        };
+        let degs: Vec<usize> = self.images.iter().map(|g| g.len() - 1).collect();
+        // the partial products of the images and their cofactors ∏_(j≤m, j≠i) G_j
+        let mut image_prefix = vec![self.images[0].clone()];
+        for m in 1..r {
+            let next = poly_mul(zp, &image_prefix[m - 1], &self.images[m]);
+            image_prefix.push(next);
+        }
+        let cofactors: Vec<Vec<Vec<u64>>> = (0..r)
+            .map(|m| {
+                (0..=m)
+                    .map(|i| {
+                        let mut c = vec![zp.one()];
+                        for j in (0..=m).filter(|&j| j != i) {
+                            c = poly_mul(zp, &c, &self.images[j]);
+                        }
+                        c
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut factors: Vec<Graded> = (0..r)
+            .map(|i| Graded::new(self.images[i].clone(), degs[i], mons))
+            .collect();
+        // partial[m] = G_0···G_m for m ≥ 1 (partial[0] would be factors[0])
+        let mut partial: Vec<Graded> = (0..r)
+            .map(|m| {
+                let len = image_prefix[m].len() - 1;
+                Graded::new(image_prefix[m].clone(), len, mons)
+            })
+            .collect();
+        let mut delta = vec![0u64; n];
+        let mut correction = vec![0u64; n];
+        let mut reached = 0;
+        for k in 1..=stop {
+            crate::progress::report(task, k as u64 - 1, stop as u64)?;
+            // the degree-k part of each partial product, before the corrections of step k
+            for m in 1..r {
+                let (done, rest) = partial.split_at_mut(m);
+                let lower: &Graded = if m == 1 { &factors[0] } else { &done[m - 1] };
+                let upper = &factors[m];
+                let dst = &mut rest[0];
+                for t in 0..=k {
+                    for &a in lower.nonzero_of(t) {
+                        let ka = mons.keys[a as usize];
+                        let pa = lower.poly(a as usize);
+                        for &b in upper.nonzero_of(k - t) {
+                            let at = mons.index(ka + mons.keys[b as usize]);
+                            add_product(zp, dst.poly_mut(at), pa, upper.poly(b as usize));
+                        }
+                    }
+                }
+                dst.rescan(mons, k);
+            }
+            // ∏ Gj at degree k before the corrections (one factor: zero)
+            let product = if r == 1 { None } else { Some(&partial[r - 1]) };
+            let mut corrected: Vec<usize> = Vec::new();
+            for mono in mons.of_degree(k) {
+                let f = &self.f_parts[mono * n..(mono + 1) * n];
+                let p = product.map_or(&[][..], |p| p.poly(mono));
+                let mut nonzero = false;
+                for j in 0..n {
+                    delta[j] = zp.sub(&f[j], p.get(j).unwrap_or(&0));
+                    nonzero |= delta[j] != 0;
+                }
+                if !nonzero {
+                    continue;
+                }
+                corrected.push(mono);
+                for (gi, m) in factors.iter_mut().zip(&matrices) {
+                    for (row, o) in gi.poly_mut(mono).iter_mut().enumerate() {
+                        let mut acc = 0u64;
+                        for (c, x) in m[row * n..(row + 1) * n].iter().zip(&delta) {
+                            acc = zp.add(&acc, &zp.mul(c, x));
+                        }
+                        *o = acc;
+                    }
+                }
+            }
+            for gi in factors.iter_mut() {
+                gi.rescan(mons, k);
+            }
+            // complete the partial products with the corrections (the last one is not read
+            // again)
+            for m in 1..r.saturating_sub(1) {
+                let len = partial[m].len;
+                for &mono in &corrected {
+                    correction[..len].iter_mut().for_each(|c| *c = 0);
+                    for (i, cofactor) in cofactors[m].iter().enumerate() {
+                        add_product(zp, &mut correction[..len], factors[i].poly(mono), cofactor);
+                    }
+                    let dst = partial[m].poly_mut(mono);
+                    for (d, c) in dst.iter_mut().zip(&correction[..len]) {
+                        *d = zp.add(d, c);
+                    }
+                }
+                partial[m].rescan(mons, k);
+            }
+            reached = k;
+            // every later ΔF_j = F_j − (∏ Gi)_j is 0 − 0: the lift is complete
+            if k >= self.f_param_degree && k >= factors.iter().map(Graded::degree).sum::<usize>() {
+                break;
+            }
+        }
+        Ok(Some(ModularLift { factors, reached }))
+    }
+}
+
+/// The Hensel lift over Z/p: `F ≡ G1⁽ᵏ⁾···Gr⁽ᵏ⁾ (mod p, (u)^(k+1))` from `F(X, 0) = ∏ Gi⁽⁰⁾`,
+/// on dense arrays of residues (module documentation). The same construction as
+/// [`super::hensel::hensel_lift`], over a prime field.
+///
+/// ```
+/// use hensel_lab::algorithms::hensel_modular::hensel_lift_zp;
+/// use hensel_lab::domain::{Ring, Zp};
+/// use hensel_lab::poly::{DensePoly, parse_exact};
+/// let zp = Zp::new(101).unwrap();
+/// // F = (X − 1 − u)(X + 1 + u^2) over Z/101
+/// let f = parse_exact("(X - 1 - u)*(X + 1 + u^2)").unwrap();
+/// let f = f.map(&zp, |c| zp.from_rational(c).unwrap());
+/// let g1 = DensePoly::new(zp, vec![zp.from_i64(-1), zp.one()]);
+/// let g2 = DensePoly::new(zp, vec![zp.one(), zp.one()]);
+/// let lift = hensel_lift_zp(&f, "X", &["u"], &[g1, g2], 3).unwrap();
+/// assert_eq!(lift[0].to_string(), "X + 100*u + 100");
+/// assert_eq!(lift[1].to_string(), "u^2 + X + 1");
+/// ```
+///
+/// # Errors
+/// When a variable is neither X nor a parameter, F's leading coefficient in X is not a
+/// constant or F's degree in X is not the sum of the factors' degrees, the factors do not
+/// multiply to F(X, 0) or are not coprime modulo p, a factor is constant, or the order or
+/// its cost is above the limits.
+pub fn hensel_lift_zp(
+    f: &MultiPoly<Zp>,
+    x: &str,
+    params: &[&str],
+    factors: &[DensePoly<Zp>],
+    order: u32,
+) -> Result<Vec<MultiPoly<Zp>>> {
+    crate::limits::check_series_work(
+        "the Hensel lift",
+        order.into(),
+        params.len() as u64,
+        factors.len() as u64,
+    )?;
+    let zp = *f.ring();
+    let vars = Vars::new(std::iter::once(x).chain(params.iter().copied()))?;
+    let f = f.with_vars(&vars).map_err(|_| {
+        Error::invalid(format!(
+            "F contains variables other than {x} and the parameters {}",
+            params.join(", ")
+        ))
+    })?;
+    let mut images = Vec::with_capacity(factors.len());
+    for (i, g) in factors.iter().enumerate() {
+        match g.degree() {
+            Some(d) if d > 0 => images.push(g.coeffs().to_vec()),
+            _ => return Err(Error::invalid(format!("factor {} is a constant", i + 1))),
+        }
+    }
+    let mons = ParamMonomials::new(params.len(), order as usize).ok_or_else(|| {
+        Error::invalid(format!(
+            "the Hensel lift modulo p to order {order} in {} parameters needs more than {} monomials",
+            params.len(),
+            MODULAR_LIFT_MAX_MONOMIALS
+        ))
+    })?;
+    let n: usize = images.iter().map(|g| g.len() - 1).sum();
+    let mut f0 = vec![0u64; n + 1];
+    for (e, c) in f.terms() {
+        if u_degree(e) == 0 {
+            let slot = f0.get_mut(e[0] as usize).ok_or_else(|| {
+                Error::invalid(format!(
+                    "F(X, 0) has degree {} and the initial factors' degrees add up to {n}",
+                    e[0]
+                ))
+            })?;
+            *slot = *c;
+        }
+    }
+    let mut prod0 = vec![zp.one()];
+    for g in &images {
+        prod0 = poly_mul(&zp, &prod0, g);
+    }
+    if prod0 != f0 {
+        return Err(Error::invalid(
+            "the initial factors do not multiply to F(X, 0)".to_string(),
+        ));
+    }
+    let terms = f
+        .terms()
+        .filter(|(e, _)| u_degree(e) > 0)
+        .map(|(e, c)| (e, *c));
+    let input = modular_input(zp, &mons, terms, images)?;
+    let Some(lift) = input.lift(order as usize, "Hensel lift modulo p: order")? else {
+        return Err(Error::invalid(
+            "the initial factors are not coprime modulo p".to_string(),
+        ));
+    };
+    Ok(lift
+        .factors
+        .iter()
+        .map(|g| MultiPoly::from_terms(zp, vars.clone(), graded_terms(g, &mons, |c| *c)))
+        .collect())
+}
+
+/// The lift problem modulo p from F's terms of positive degree in the parameters (residues)
+/// and the images; F(X, 0) is taken to be their product. Terms above the monomials' order
+/// are not used by the lift but count in F's degree.
+///
+/// # Errors
+/// When a term has F's degree in X (the sum of the images' degrees) or more with a
+/// coefficient that depends on the parameters.
+fn modular_input<'a, 'b>(
+    zp: Zp,
+    mons: &'a ParamMonomials,
+    terms: impl Iterator<Item = (&'b [u32], u64)>,
+    images: Vec<Vec<u64>>,
+) -> Result<ModularInput<'a>> {
+    let n = images.iter().map(|g| g.len() - 1).sum::<usize>();
+    let mut f_parts = vec![0u64; mons.count() * n];
+    let mut f_param_degree = 0;
+    for (e, c) in terms {
+        if c == 0 {
+            continue;
+        }
+        let dx = e[0] as usize;
+        f_param_degree = f_param_degree.max(u_degree(e) as usize);
+        if dx >= n {
+            return Err(Error::invalid(format!(
+                "F has a term of degree {dx} in X whose coefficient depends on the parameters; the initial factors' degrees add up to {n}, and the construction needs a constant leading coefficient"
+            )));
+        }
+        if let Some(mono) = mons.index_of(&e[1..]) {
+            f_parts[mono * n + dx] = c;
+        }
+    }
+    Ok(ModularInput {
+        zp,
+        mons,
+        n,
+        f_parts,
+        f_param_degree,
+        images,
+    })
+}
+
+/// A lifted factor's terms `(exponents, value)`, its degree-0 part first.
+fn graded_terms<T>(
+    g: &Graded,
+    mons: &ParamMonomials,
+    value: impl Fn(&u64) -> T,
+) -> Vec<(Vec<u32>, T)> {
+    let mut terms = Vec::new();
+    let mut push = |mono: usize, c: &[u64]| {
+        for (j, a) in c.iter().enumerate() {
+            if *a != 0 {
+                let mut e = Vec::with_capacity(mons.params + 1);
+                e.push(j as u32);
+                e.extend_from_slice(mons.exps(mono));
+                terms.push((e, value(a)));
+            }
+        }
+    };
+    push(0, &g.zero);
+    for d in 1..g.nonzero.len() {
+        for &mono in &g.nonzero[d] {
+            push(mono as usize, g.poly(mono as usize));
+        }
+    }
+    terms
+}
+
+/// `n/d ≡ a (mod m)` with `|n| ≤ bound`, `0 < d ≤ bound` and `gcd(d, m) = 1`, when one exists
+/// (Wang's algorithm: the extended Euclid on `(m, a)` stopped at the first remainder below
+/// the bound; with `bound = ⌊√(m/2)⌋` the answer is unique). `a` is in `[0, m)`.
+fn rational_reconstruction(a: &Integer, m: &Integer, bound: &Integer) -> Option<Rational> {
+    if let (Some(a), Some(m), Some(bound)) = (a.to_u128(), m.to_u128(), bound.to_u128()) {
+        return rational_reconstruction_u128(a, m, bound);
+    }
+    let mut r0 = m.clone();
+    let mut r1 = a.clone();
+    let (mut t0, mut t1) = (Integer::new(), Integer::from(1));
+    while r1 > *bound {
+        let q = Integer::from(&r0 / &r1); // both positive: the floor
+        let r2 = Integer::from(&r0 - &q * &r1);
+        let t2 = Integer::from(&t0 - &q * &t1);
+        r0 = std::mem::replace(&mut r1, r2);
+        t0 = std::mem::replace(&mut t1, t2);
+    }
+    if t1 == 0 || Integer::from(t1.abs_ref()) > *bound || Integer::from(t1.gcd_ref(m)) != 1 {
+        return None;
+    }
+    Some(Rational::from((r1, t1)))
+}
+
+/// [`rational_reconstruction`] for `m < 2^128`, on machine words.
+fn rational_reconstruction_u128(a: u128, m: u128, bound: u128) -> Option<Rational> {
+    let (mut r0, mut r1) = (m, a);
+    // the cofactors alternate in sign: keep |t| and the parity
+    let (mut t0, mut t1) = (0u128, 1u128);
+    let mut negative = false;
+    while r1 > bound {
+        let q = r0 / r1;
+        let r2 = r0 - q * r1;
+        let t2 = t0.checked_add(q.checked_mul(t1)?)?;
+        r0 = std::mem::replace(&mut r1, r2);
+        t0 = std::mem::replace(&mut t1, t2);
+        negative = !negative;
+    }
+    if t1 == 0 || t1 > bound || gcd_u128(t1, m) != 1 {
+        return None;
+    }
+    let mut q = Rational::from((Integer::from(r1), Integer::from(t1)));
+    if negative {
+        q = -q;
+    }
+    Some(q)
+}
+
+fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+/// The Chinese remaindering of one coefficient array: `acc ≡ old (mod m)`, `≡ residue (mod
+/// p)` (residues in Montgomery form), in `[0, m·p)`.
+fn crt_accumulate(acc: &mut [Integer], m: &Integer, residues: &[u64], zp: &Zp) {
+    let inv = zp.inv(&zp.from_integer(m));
+    for (h, r) in acc.iter_mut().zip(residues) {
+        if *r == 0 && *h == 0 {
+            continue;
+        }
+        let t = zp.mul(&zp.sub(r, &zp.from_integer(h)), &inv);
+        if t != 0 {
+            *h += Integer::from(m * zp.to_u64(&t));
+        }
+    }
+}
+
+/// `q mod p`, `None` when p divides the denominator.
+fn reduce_rational(zp: &Zp, q: &Rational) -> Option<u64> {
+    if *q.denom() == 1 {
+        Some(zp.from_integer(q.numer()))
+    } else {
+        zp.from_rational(q)
+    }
+}
+
+/// The Hensel lift over Q by word-size primes (module documentation): the same result as
+/// [`super::hensel::hensel_lift`] over Q, proven. `f` is over `vars = [X, params…]` with a
+/// constant leading coefficient in X (the caller's check); its part of degree 0 in the
+/// parameters is not used (`initial_defect` is zero: the caller knows the defect
+/// `F(X, 0) − ∏ images`).
+///
+/// `Ok(None)` when the dense arrays would exceed [`MODULAR_LIFT_MAX_MONOMIALS`] or
+/// [`MAX_REJECTED_PRIMES`] primes were rejected (the caller then lifts over Q directly, which
+/// also reports images that are not coprime).
+///
+/// # Errors
+/// On an interruption ([`crate::progress`]), or a term of F of degree ≥ `Σ deg Gi⁽⁰⁾` in X
+/// that depends on the parameters.
+pub fn hensel_lift_q_modular(
+    f: &MultiPoly<RationalField>,
+    vars: &Vars,
+    images: &[DensePoly<RationalField>],
+    order: u32,
+) -> Result<Option<HenselLift<RationalField>>> {
+    let order = order as usize;
+    let Some(mons) = ParamMonomials::new(vars.len() - 1, order) else {
+        return Ok(None);
+    };
+    if images.iter().any(|g| g.degree().unwrap_or(0) == 0) {
+        return Ok(None);
+    }
+    // F's part of degree 0 in the parameters is replaced by ∏ Gi⁽⁰⁾ (call it F′): that part
+    // is not lifted (a cluster split's defect F(X, 0) − ∏ Gi⁽⁰⁾ is reported by the caller),
+    // and the proof below is of the congruence the lift satisfies
+    let mut prod0 = DensePoly::constant(RationalField, Rational::from(1));
+    for g in images {
+        prod0 = prod0.mul(g);
+    }
+    let degs: Vec<usize> = images.iter().map(|g| g.degree().unwrap_or(0)).collect();
+    // the Chinese remaindering of each factor's corrections: acc[i][mono·d_i + j]
+    let mut acc: Vec<Vec<Integer>> = degs
+        .iter()
+        .map(|&d| vec![Integer::new(); mons.count() * d])
+        .collect();
+    let mut modulus = Integer::from(1);
+    let mut rejected = 0;
+    let mut used = 0usize;
+    let mut stop = order;
+    let mut next_attempt = 1;
+    for zp in word_primes() {
+        let f_terms: Option<Vec<u64>> = f
+            .terms()
+            .filter(|(e, _)| u_degree(e) > 0)
+            .map(|(_, c)| reduce_rational(&zp, c))
+            .collect();
+        let g_images: Option<Vec<Vec<u64>>> = images
+            .iter()
+            .map(|g| {
+                let c: Option<Vec<u64>> =
+                    g.coeffs().iter().map(|c| reduce_rational(&zp, c)).collect();
+                c.filter(|c| c.last() != Some(&0))
+            })
+            .collect();
+        let (Some(f_terms), Some(g_images)) = (f_terms, g_images) else {
+            rejected += 1;
+            if rejected > MAX_REJECTED_PRIMES {
+                return Ok(None);
+            }
+            continue;
+        };
+        let terms = f
+            .terms()
+            .filter(|(e, _)| u_degree(e) > 0)
+            .map(|(e, _)| e)
+            .zip(f_terms);
+        let input = modular_input(zp, &mons, terms, g_images)?;
+        // the first prime's steps are the lift's progress; the others say they repeat them
+        let task = if used == 0 {
+            "Hensel lift: order"
+        } else {
+            "Hensel lift: order, modulo another prime"
+        };
+        let Some(lift) = input.lift(stop, task)? else {
+            rejected += 1;
+            if rejected > MAX_REJECTED_PRIMES {
+                return Ok(None);
+            }
+            continue;
+        };
+        if used == 0 {
+            // the first prime finds how far the lift goes; the others lift that far
+            stop = lift.reached;
+        }
+        for (a, g) in acc.iter_mut().zip(&lift.factors) {
+            crt_accumulate(a, &modulus, &g.data, &zp);
+        }
+        modulus *= zp.modulus();
+        used += 1;
+        if used < next_attempt {
+            continue;
+        }
+        next_attempt *= 2;
+        let Some(candidate) = reconstruct(&acc, &modulus, images, &degs, &mons, vars) else {
+            continue;
+        };
+        if !truncated_identity_is_proven(f, &prod0, &candidate, stop as u64, &modulus) {
+            continue;
+        }
+        let degree = |p: &MultiPoly<RationalField>| p.terms().map(|(e, _)| u_degree(e)).max();
+        if stop < order
+            && candidate
+                .iter()
+                .map(|c| degree(c).unwrap_or(0))
+                .sum::<u64>()
+                > stop as u64
+        {
+            // the candidate's product goes beyond the order reached: the first prime's
+            // factors had lower degrees than the lift over Q (a coefficient ≡ 0 mod p), so
+            // the lift may continue; start again to the full order
+            stop = order;
+            acc.iter_mut()
+                .for_each(|a| a.iter_mut().for_each(|c| *c = Integer::new()));
+            modulus = Integer::from(1);
+            used = 0;
+            next_attempt = 1;
+            continue;
+        }
+        let step_norms = step_norms(&candidate, images, &mons, order);
+        return Ok(Some(HenselLift {
+            factors: candidate,
+            order: order as u32,
+            initial_defect: Magnitude::ZERO,
+            step_norms,
+            vars: vars.clone(),
+        }));
+    }
+    Ok(None)
+}
+
+/// The rational reconstruction of every accumulated coefficient, as the candidate factors
+/// (degree-0 parts: the images); `None` when a coefficient has no reconstruction yet.
+fn reconstruct(
+    acc: &[Vec<Integer>],
+    modulus: &Integer,
+    images: &[DensePoly<RationalField>],
+    degs: &[usize],
+    mons: &ParamMonomials,
+    vars: &Vars,
+) -> Option<Vec<MultiPoly<RationalField>>> {
+    let bound = Integer::from(modulus >> 1).sqrt();
+    let mut out = Vec::with_capacity(acc.len());
+    for (i, a) in acc.iter().enumerate() {
+        let d = degs[i];
+        let mut terms: Vec<(Vec<u32>, Rational)> = Vec::new();
+        for (j, c) in images[i].coeffs().iter().enumerate() {
+            if *c != 0 {
+                let mut e = vec![0u32; mons.params + 1];
+                e[0] = j as u32;
+                terms.push((e, c.clone()));
+            }
+        }
+        for (idx, c) in a.iter().enumerate().skip(d) {
+            if *c == 0 {
+                continue;
+            }
+            let q = rational_reconstruction(c, modulus, &bound)?;
+            let mut e = Vec::with_capacity(mons.params + 1);
+            e.push((idx % d) as u32);
+            e.extend_from_slice(mons.exps(idx / d));
+            terms.push((e, q));
+        }
+        out.push(MultiPoly::from_terms(RationalField, vars.clone(), terms));
+    }
+    Some(out)
+}
+
+/// The lcm of the denominators of some rationals.
+fn common_denominator<'a>(qs: impl Iterator<Item = &'a Rational>) -> Integer {
+    let mut den = Integer::from(1);
+    for q in qs {
+        if *q.denom() != 1 {
+            den.lcm_mut(q.denom());
+        }
+    }
+    den
+}
+
+/// `|q|·den` for a `den` that `q`'s denominator divides.
+fn scaled_abs(q: &Rational, den: &Integer) -> Integer {
+    let mut a = scaled(q, den);
+    a.abs_mut();
+    a
+}
+
+/// `‖den·q‖∞` and `‖den·q‖₁` over some rationals whose denominators divide `den`.
+fn scaled_norms<'a>(qs: impl Iterator<Item = &'a Rational>, den: &Integer) -> (Integer, Integer) {
+    let (mut max, mut sum) = (Integer::new(), Integer::new());
+    for q in qs {
+        if *q.denom() == 1 && *den == 1 {
+            // no allocation: compare and add the numerators themselves
+            if q.numer().cmp_abs(&max) == std::cmp::Ordering::Greater {
+                max.assign(q.numer().abs_ref());
+            }
+            if q.numer().cmp0() == std::cmp::Ordering::Less {
+                sum -= q.numer();
+            } else {
+                sum += q.numer();
+            }
+        } else {
+            let a = scaled_abs(q, den);
+            sum += &a;
+            if a > max {
+                max = a;
+            }
+        }
+    }
+    (max, sum)
+}
+
+/// `q·den` for a `den` that `q`'s denominator divides.
+fn scaled(q: &Rational, den: &Integer) -> Integer {
+    if *q.denom() == 1 {
+        Integer::from(q.numer() * den)
+    } else {
+        q.numer() * Integer::from(den / q.denom())
+    }
+}
+
+/// The bound of the module documentation: `M > d_F·∏‖Di·Ci‖₁ + (∏Di)·‖d_F·F′‖∞` over F′'s
+/// terms of degree ≤ `order` in the parameters (F′: F with its degree-0 part `prod0`), so
+/// that `∏ Ci ≡ F′` to that order over Q.
+fn truncated_identity_is_proven(
+    f: &MultiPoly<RationalField>,
+    prod0: &DensePoly<RationalField>,
+    candidate: &[MultiPoly<RationalField>],
+    order: u64,
+    modulus: &Integer,
+) -> bool {
+    let kept = || {
+        f.terms()
+            .filter(move |(e, _)| (1..=order).contains(&u_degree(e)))
+            .map(|(_, c)| c)
+            .chain(prod0.coeffs())
+    };
+    let d_f = common_denominator(kept());
+    let (f_max, _) = scaled_norms(kept(), &d_f);
+    let mut product_norm = d_f;
+    let mut dens = Integer::from(1);
+    for c in candidate {
+        let den = common_denominator(c.coeffs().iter());
+        let (_, norm) = scaled_norms(c.coeffs().iter(), &den);
+        product_norm *= norm;
+        dens *= den;
+    }
+    *modulus > product_norm + dens * f_max
+}
+
+/// `‖ΔF_k‖∞` for k = 1..order from the proven lift: `ΔF_k = Σ_i Gi,k·∏_(j≠i) Gj⁽⁰⁾` (the
+/// equation each step solves; zero above the order reached), on integers over one common
+/// denominator.
+fn step_norms(
+    candidate: &[MultiPoly<RationalField>],
+    images: &[DensePoly<RationalField>],
+    mons: &ParamMonomials,
+    order: usize,
+) -> Vec<Magnitude> {
+    let n: usize = images.iter().map(|g| g.degree().unwrap_or(0)).sum();
+    // cofactor i = ∏_(j≠i) Gj⁽⁰⁾, and every factor's corrections, over the common
+    // denominator L: ΔF_k·L = Σ_i (L·Gi,k)·cofactor_i
+    let cofactors: Vec<Vec<Rational>> = (0..images.len())
+        .map(|i| {
+            let mut c = DensePoly::constant(RationalField, Rational::from(1));
+            for (j, g) in images.iter().enumerate() {
+                if j != i {
+                    c = c.mul(g);
+                }
+            }
+            c.into_coeffs()
+        })
+        .collect();
+    let den_c = common_denominator(cofactors.iter().flatten());
+    let den_g = common_denominator(candidate.iter().flat_map(|c| c.coeffs().iter()));
+    let cof: Vec<Vec<Integer>> = cofactors
+        .iter()
+        .map(|c| c.iter().map(|q| scaled(q, &den_c)).collect())
+        .collect();
+    let mut delta = vec![Integer::new(); mons.count() * n];
+    for (c, cofactor) in candidate.iter().zip(&cof) {
+        for (e, q) in c.terms() {
+            if u_degree(e) == 0 {
+                continue;
+            }
+            let Some(mono) = mons.index_of(&e[1..]) else {
+                continue;
+            };
+            let a = scaled(q, &den_g);
+            let slot = &mut delta[mono * n..(mono + 1) * n];
+            for (s, b) in slot[e[0] as usize..].iter_mut().zip(cofactor) {
+                *s += &a * b;
+            }
+        }
+    }
+    let den = Integer::from(&den_c * &den_g);
+    (1..=order)
+        .map(|k| {
+            let max = if k < mons.start.len() - 1 {
+                mons.of_degree(k)
+                    .flat_map(|mono| &delta[mono * n..(mono + 1) * n])
+                    .map(|c| Integer::from(c.abs_ref()))
+                    .max()
+                    .unwrap_or_default()
+            } else {
+                Integer::new()
+            };
+            Magnitude::from_rational(&Rational::from((max, den.clone())))
+        })
+        .collect()
+}
