@@ -216,6 +216,25 @@ fn denominators_divisible_by_the_first_prime_are_skipped() {
 }
 
 #[test]
+fn a_factor_vanishing_modulo_the_first_prime_does_not_end_the_lift() {
+    // modulo the first prime p1, F ≡ (X − 1)(X + 1 + u) factors at degree 1 in u; over Q the
+    // factor X − 1 + p1·u² goes on to degree 2
+    let p1 = first_prime();
+    let text = format!("(X - 1 + {p1}*u^2)*(X + 1 + u)");
+    let f = parse_exact(&text).unwrap();
+    let f = f.with_vars(&Vars::new(["X", "u"]).unwrap()).unwrap();
+    let g0 = vec![lin(&Rational::from(1)), lin(&Rational::from(-1))];
+    let lift = hensel_lift(&f, "X", &["u"], &g0, 5, &ZeroTest::EXACT).unwrap();
+    let g1 = parse_exact(&format!("X - 1 + {p1}*u^2")).unwrap();
+    assert!(
+        lift.factors[0].eq_exact(&g1.with_vars(&lift.vars).unwrap()),
+        "{}",
+        lift.factors[0]
+    );
+    assert_lifts_agree(&f, &["u"], &g0, 5).unwrap();
+}
+
+#[test]
 fn huge_coefficients_need_many_primes() {
     // coefficients of 300 digits: the reconstruction needs about 16 word primes, more for the
     // growth of the lift

@@ -37,8 +37,10 @@
 //! The lift ends early, exactly, once the step k just taken is at least F's degree in the
 //! parameters and at least the sum of the factors' degrees: every later `ΔF_j` is then
 //! `F_j − (∏ Gi)_j = 0 − 0`, so every later correction is zero (an exact factorisation lifted
-//! to an order above its degree). Over Q the bound then covers the whole product, and the
-//! candidate's degrees are checked to add up to at most k, so that `∏ Ci = F` exactly.
+//! to an order above its degree). Over Q the bound then covers the whole product, and F's
+//! degree over Q and the sum of the candidate's degrees are checked to be at most k, so that
+//! `∏ Ci = F` exactly (modulo the first prime a coefficient may vanish and end the lift too
+//! early: then it is done again to the full order).
 //!
 //! Reference for the approach (modular images, reconstruction, proof by a bound): K. O.
 //! Geddes, S. R. Czapor, G. Labahn, *Algorithms for Computer Algebra*, ch. 5–6 (1992).
@@ -648,12 +650,14 @@ fn rational_reconstruction(a: &Integer, m: &Integer, bound: &Integer) -> Option<
     let mut r0 = m.clone();
     let mut r1 = a.clone();
     let (mut t0, mut t1) = (Integer::new(), Integer::from(1));
+    let mut q = Integer::new();
+    // in place: (r0, r1) ← (r1, r0 − q·r1), (t0, t1) ← (t1, t0 − q·t1), no allocation
     while r1 > *bound {
-        let q = Integer::from(&r0 / &r1); // both positive: the floor
-        let r2 = Integer::from(&r0 - &q * &r1);
-        let t2 = Integer::from(&t0 - &q * &t1);
-        r0 = std::mem::replace(&mut r1, r2);
-        t0 = std::mem::replace(&mut t1, t2);
+        q.assign(&r0 / &r1); // both positive: the floor
+        r0 -= &q * &r1;
+        t0 -= &q * &t1;
+        std::mem::swap(&mut r0, &mut r1);
+        std::mem::swap(&mut t0, &mut t1);
     }
     if t1 == 0 || Integer::from(t1.abs_ref()) > *bound || Integer::from(t1.gcd_ref(m)) != 1 {
         return None;
@@ -760,6 +764,7 @@ pub fn hensel_lift_q_modular(
     let mut used = 0usize;
     let mut stop = order;
     let mut next_attempt = 1;
+    let mut candidate: Option<Vec<MultiPoly<RationalField>>> = None;
     for zp in word_primes() {
         let f_terms: Option<Vec<u64>> = f
             .terms()
@@ -809,27 +814,42 @@ pub fn hensel_lift_q_modular(
         }
         modulus *= zp.modulus();
         used += 1;
-        if used < next_attempt {
-            continue;
+        if candidate
+            .as_ref()
+            .is_some_and(|c| !agrees_modulo_p(c, &lift, &mons, &zp))
+        {
+            candidate = None;
         }
-        next_attempt *= 2;
-        let Some(candidate) = reconstruct(&acc, &modulus, images, &degs, &mons, vars) else {
+        if candidate.is_none() {
+            if used < next_attempt {
+                continue;
+            }
+            // the next attempt after a quarter more primes (the reconstruction of every
+            // coefficient costs about as much as the lifts; a probe of one coefficient
+            // first keeps the failed attempts cheap)
+            next_attempt = used + used.div_ceil(4);
+            if !probe(&acc, &modulus) {
+                continue;
+            }
+            candidate = reconstruct(&acc, &modulus, images, &degs, &mons, vars);
+        }
+        let Some(c) = &candidate else {
             continue;
         };
-        if !truncated_identity_is_proven(f, &prod0, &candidate, stop as u64, &modulus) {
+        // a candidate is kept while every later prime agrees with it, until the primes'
+        // product passes the bound
+        if !truncated_identity_is_proven(f, &prod0, c, stop as u64, &modulus) {
             continue;
         }
-        let degree = |p: &MultiPoly<RationalField>| p.terms().map(|(e, _)| u_degree(e)).max();
+        let candidate = candidate.take().expect("a candidate");
+        let degree =
+            |p: &MultiPoly<RationalField>| p.terms().map(|(e, _)| u_degree(e)).max().unwrap_or(0);
         if stop < order
-            && candidate
-                .iter()
-                .map(|c| degree(c).unwrap_or(0))
-                .sum::<u64>()
-                > stop as u64
+            && (degree(f) > stop as u64 || candidate.iter().map(degree).sum::<u64>() > stop as u64)
         {
-            // the candidate's product goes beyond the order reached: the first prime's
-            // factors had lower degrees than the lift over Q (a coefficient ≡ 0 mod p), so
-            // the lift may continue; start again to the full order
+            // ∏ Ci ≡ F′ to the order reached, but one side may go beyond it: the first
+            // prime's F or factors had lower degrees than over Q (a coefficient ≡ 0 mod p),
+            // so the lift may continue; start again to the full order
             stop = order;
             acc.iter_mut()
                 .for_each(|a| a.iter_mut().for_each(|c| *c = Integer::new()));
@@ -848,6 +868,44 @@ pub fn hensel_lift_q_modular(
         }));
     }
     Ok(None)
+}
+
+/// Whether one coefficient (the last nonzero one: of highest degree in the last factor,
+/// typically among the largest) has a rational reconstruction modulo `modulus`.
+fn probe(acc: &[Vec<Integer>], modulus: &Integer) -> bool {
+    let Some(c) = acc
+        .iter()
+        .rev()
+        .find_map(|a| a.iter().rev().find(|c| **c != 0))
+    else {
+        return true;
+    };
+    let bound = Integer::from(modulus >> 1).sqrt();
+    rational_reconstruction(c, modulus, &bound).is_some()
+}
+
+/// Whether the candidate factors reduce modulo p to the lift modulo p (a denominator
+/// divisible by p is a disagreement: the lift over Q is p-integral for every prime the lift
+/// modulo p accepts).
+fn agrees_modulo_p(
+    candidate: &[MultiPoly<RationalField>],
+    lift: &ModularLift,
+    mons: &ParamMonomials,
+    zp: &Zp,
+) -> bool {
+    candidate.iter().zip(&lift.factors).all(|(c, g)| {
+        let mut expected = vec![0u64; g.data.len()];
+        for (e, q) in c.terms() {
+            if u_degree(e) == 0 {
+                continue;
+            }
+            let (Some(mono), Some(v)) = (mons.index_of(&e[1..]), reduce_rational(zp, q)) else {
+                return false;
+            };
+            expected[mono * g.len + e[0] as usize] = v;
+        }
+        expected == g.data
+    })
 }
 
 /// The rational reconstruction of every accumulated coefficient, as the candidate factors

@@ -107,21 +107,35 @@ impl Zp {
         if let Some(small) = z.to_i64() {
             return self.from_i64(small);
         }
-        // |z| mod p by Horner's rule over GMP's limbs (no allocation): r < p < 2^62 and a
-        // limb has at most 64 bits, so r·2^(limb bits) + limb fits in a u128
         fn limb_bits<T>(_: &[T]) -> u32 {
             8 * std::mem::size_of::<T>() as u32
         }
         let limbs = z.as_limbs();
-        let shift = limb_bits(limbs);
-        let p = u128::from(self.p);
-        let mut r: u128 = 0;
-        for &limb in limbs.iter().rev() {
-            #[allow(clippy::unnecessary_cast)] // limb_t is u32 on some targets
-            let limb = limb as u64;
-            r = ((r << shift) | u128::from(limb)) % p;
-        }
-        let e = self.from_u64(r as u64);
+        let e = if limb_bits(limbs) == 64 {
+            // |z| = Σ l_i·B^i with B = 2^64, by Montgomery reductions instead of 128-bit
+            // divisions: a ← redc(a) + l_i from the lowest limb gives a ≡ |z|·B^−(n−1); then
+            // one reduction and one product by B^(n+2) mod p (the Montgomery form of
+            // B^(n+1), a power of the form `r2` of B) give the Montgomery form |z|·B
+            let mut a: u128 = 0;
+            for (i, &limb) in limbs.iter().enumerate() {
+                #[allow(clippy::unnecessary_cast)] // limb_t is u64 here
+                let limb = limb as u64;
+                // a < p + 2^64 < p·2^64: a valid input of redc
+                a = if i == 0 { 0 } else { u128::from(self.redc(a)) } + u128::from(limb);
+            }
+            let x = self.redc(a); // |z|·B^−n
+            self.mul(&x, &self.pow(&self.r2, limbs.len() as u64 + 1))
+        } else {
+            // |z| mod p by Horner's rule over 32-bit limbs: r·2^32 + limb fits a u128
+            let p = u128::from(self.p);
+            let mut r: u128 = 0;
+            for &limb in limbs.iter().rev() {
+                #[allow(clippy::unnecessary_cast)] // limb_t is u32 on these targets
+                let limb = limb as u64;
+                r = ((r << limb_bits(limbs)) | u128::from(limb)) % p;
+            }
+            self.from_u64(r as u64)
+        };
         if z.cmp0() == std::cmp::Ordering::Less && e != 0 {
             self.p - e
         } else {
