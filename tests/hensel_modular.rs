@@ -235,6 +235,26 @@ fn a_factor_vanishing_modulo_the_first_prime_does_not_end_the_lift() {
 }
 
 #[test]
+fn no_parameters_and_order_zero() {
+    // without parameters the lift is the images themselves; to order 0 likewise
+    let f = parse_exact("(X - 1)*(X + 2)*(X - 1/3)").unwrap();
+    let g0 = vec![
+        lin(&Rational::from(1)).mul(&lin(&Rational::from((1, 3)))),
+        lin(&Rational::from(-2)),
+    ];
+    let lift = hensel_lift(&f, "X", &[], &g0, 4, &ZeroTest::EXACT).unwrap();
+    assert_eq!(lift.factors[0].to_string(), "X^2 - 4/3*X + 1/3");
+    assert_eq!(lift.factors[1].to_string(), "X + 2");
+    assert_eq!(lift.step_norms.len(), 4);
+    assert_lifts_agree(&f, &[], &g0, 4).unwrap();
+    let g = parse_exact("(X - 1 + u)*(X + 2 - u^2)").unwrap();
+    let g0 = vec![lin(&Rational::from(1)), lin(&Rational::from(-2))];
+    let lift = hensel_lift(&g, "X", &["u"], &g0, 0, &ZeroTest::EXACT).unwrap();
+    assert_eq!(lift.factors[0].to_string(), "X - 1");
+    assert!(lift.step_norms.is_empty());
+}
+
+#[test]
 fn huge_coefficients_need_many_primes() {
     // coefficients of 300 digits: the reconstruction needs about 16 word primes, more for the
     // growth of the lift

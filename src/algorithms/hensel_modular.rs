@@ -100,8 +100,13 @@ impl ParamMonomials {
         let mut start = vec![0];
         let mut e = vec![0u32; params];
         for d in 0..=order {
+            if params == 0 {
+                // the constant monomial alone (an empty exponent vector)
+                start.push(1);
+                continue;
+            }
             compositions(&mut e, 0, d as u32, &mut exps);
-            start.push(exps.len() / params.max(1) + usize::from(params == 0 && d == 0));
+            start.push(exps.len() / params);
         }
         let n = start[order + 1];
         let keys: Vec<u64> = (0..n)
