@@ -716,6 +716,12 @@ fn crt_accumulate(acc: &mut [Integer], m: &Integer, residues: &[u64], zp: &Zp) {
     }
 }
 
+/// `len` zero integers, none allocated (`vec![Integer::new(); len]` clones, and GMP's
+/// `mpz_init_set` allocates a limb even for zero).
+fn zeros(len: usize) -> Vec<Integer> {
+    (0..len).map(|_| Integer::new()).collect()
+}
+
 /// `q mod p`, `None` when p divides the denominator.
 fn reduce_rational(zp: &Zp, q: &Rational) -> Option<u64> {
     if *q.denom() == 1 {
@@ -760,10 +766,7 @@ pub fn hensel_lift_q_modular(
     }
     let degs: Vec<usize> = images.iter().map(|g| g.degree().unwrap_or(0)).collect();
     // the Chinese remaindering of each factor's corrections: acc[i][mono·d_i + j]
-    let mut acc: Vec<Vec<Integer>> = degs
-        .iter()
-        .map(|&d| vec![Integer::new(); mons.count() * d])
-        .collect();
+    let mut acc: Vec<Vec<Integer>> = degs.iter().map(|&d| zeros(mons.count() * d)).collect();
     let mut modulus = Integer::from(1);
     let mut rejected = 0;
     let mut used = 0usize;
@@ -1060,7 +1063,7 @@ fn step_norms(
         .iter()
         .map(|c| c.iter().map(|q| scaled(q, &den_c)).collect())
         .collect();
-    let mut delta = vec![Integer::new(); mons.count() * n];
+    let mut delta = zeros(mons.count() * n);
     for (c, cofactor) in candidate.iter().zip(&cof) {
         for (e, q) in c.terms() {
             if u_degree(e) == 0 {
@@ -1080,10 +1083,10 @@ fn step_norms(
     (1..=order)
         .map(|k| {
             let max = if k < mons.start.len() - 1 {
-                mons.of_degree(k)
-                    .flat_map(|mono| &delta[mono * n..(mono + 1) * n])
+                let part = &delta[mons.start[k] * n..mons.start[k + 1] * n];
+                part.iter()
+                    .max_by(|a, b| a.cmp_abs(b))
                     .map(|c| Integer::from(c.abs_ref()))
-                    .max()
                     .unwrap_or_default()
             } else {
                 Integer::new()
