@@ -59,12 +59,33 @@ impl Frobenius {
         let zp = *f.ring();
         let n = f.degree().unwrap_or(0);
         let x = DensePoly::x(zp);
-        let xp = pow_mod_bits(&rem(&x, f)?, bits_of(zp.modulus()), f)?;
+        let p = zp.modulus();
         let mut rows = Vec::with_capacity(n);
-        let mut cur = DensePoly::constant(zp, zp.one());
-        for _ in 0..n {
-            rows.push(cur.clone());
-            cur = mul_mod(&cur, &xp, f)?;
+        if p < 2 * n as u64 && zp.is_one(&f.leading()) {
+            // a small prime (the univariate factoriser's): x^{(i+1)p} from x^{ip} by p
+            // multiplications by x modulo f, O(p·n) each instead of a product and a division
+            // (O(n²)), for a monic f
+            let fc = f.coeffs();
+            let mut cur = vec![zp.zero(); n];
+            cur[0] = zp.one();
+            for _ in 0..n {
+                rows.push(DensePoly::new(zp, cur.clone()));
+                for _ in 0..p {
+                    // cur ← x·cur mod f: shift, then subtract top·f
+                    let top = cur[n - 1];
+                    for j in (1..n).rev() {
+                        cur[j] = zp.sub(&cur[j - 1], &zp.mul(&top, &fc[j]));
+                    }
+                    cur[0] = zp.neg(&zp.mul(&top, &fc[0]));
+                }
+            }
+        } else {
+            let xp = pow_mod_bits(&rem(&x, f)?, bits_of(p), f)?;
+            let mut cur = DensePoly::constant(zp, zp.one());
+            for _ in 0..n {
+                rows.push(cur.clone());
+                cur = mul_mod(&cur, &xp, f)?;
+            }
         }
         Ok(Frobenius {
             rows,
