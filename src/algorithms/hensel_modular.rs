@@ -928,6 +928,10 @@ fn reconstruct(
 ) -> Option<Vec<MultiPoly<RationalField>>> {
     let bound = Integer::from(modulus >> 1).sqrt();
     let mut out = Vec::with_capacity(acc.len());
+    // the lcm of the denominators found so far: most coefficients are t/den with a small
+    // t ≡ c·den, found by one product instead of a Euclid
+    let mut den = Integer::from(1);
+    let mut scaled = Integer::new();
     for (i, a) in acc.iter().enumerate() {
         let d = degs[i];
         let mut terms: Vec<(Vec<u32>, Rational)> = Vec::new();
@@ -942,7 +946,19 @@ fn reconstruct(
             if *c == 0 {
                 continue;
             }
-            let q = rational_reconstruction(c, modulus, &bound)?;
+            let q = match reconstruct_with_denominator(c, modulus, &bound, &den, &mut scaled) {
+                Some(q) => q,
+                None => {
+                    let q = rational_reconstruction(c, modulus, &bound)?;
+                    // the denominators are typically powers of a few factors: the lcm stays
+                    // near the largest
+                    let lcm = Integer::from(den.lcm_ref(q.denom()));
+                    if lcm <= bound {
+                        den = lcm;
+                    }
+                    q
+                }
+            };
             let mut e = Vec::with_capacity(mons.params + 1);
             e.push((idx % d) as u32);
             e.extend_from_slice(mons.exps(idx / d));
@@ -951,6 +967,34 @@ fn reconstruct(
         out.push(MultiPoly::from_terms(RationalField, vars.clone(), terms));
     }
     Some(out)
+}
+
+/// The reconstruction of `c (mod m)` as `t/den` when the symmetric residue `t` of `c·den` is at
+/// most `bound` in absolute value (and `den ≤ bound`): the rational with numerator and
+/// denominator ≤ `bound = ⌊√(m/2)⌋` congruent to c is unique, so this is
+/// [`rational_reconstruction`]'s answer, found by one product. `scratch` is reused.
+fn reconstruct_with_denominator(
+    c: &Integer,
+    m: &Integer,
+    bound: &Integer,
+    den: &Integer,
+    scratch: &mut Integer,
+) -> Option<Rational> {
+    if den > bound {
+        return None;
+    }
+    scratch.assign(c * den);
+    *scratch %= m;
+    if *scratch > *bound {
+        *scratch -= m;
+        if scratch.cmp_abs(bound) == std::cmp::Ordering::Greater {
+            return None;
+        }
+    }
+    if *den == 1 {
+        return Some(Rational::from(scratch.clone()));
+    }
+    Some(Rational::from((scratch.clone(), den.clone())))
 }
 
 /// The lcm of the denominators of some rationals.
