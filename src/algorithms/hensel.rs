@@ -21,7 +21,7 @@
 //! division (the approximate factorisation's defect) is reported, not lifted: this is the
 //! paper's construction of the cluster factor (4.15)–(4.16).
 
-use crate::domain::{Magnitude, NumericField, RationalField, ZeroTest};
+use crate::domain::{Magnitude, NumericField, RationalField, Ring, ZeroTest};
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, Vars, u_degree};
 use std::any::Any;
@@ -144,11 +144,11 @@ impl<F: NumericField> HenselLift<F> {
 }
 
 /// F over the variable list `[x, params…]` (borrowed when it is over that list already).
-fn in_main_and_params<'a, F: NumericField>(
-    f: &'a MultiPoly<F>,
+pub(super) fn in_main_and_params<'a, R: Ring>(
+    f: &'a MultiPoly<R>,
     x: &str,
     params: &[&str],
-) -> Result<(Vars, Cow<'a, MultiPoly<F>>)> {
+) -> Result<(Vars, Cow<'a, MultiPoly<R>>)> {
     let vars = Vars::new(std::iter::once(x).chain(params.iter().copied()))?;
     if *f.vars() == vars {
         return Ok((vars, Cow::Borrowed(f)));

@@ -57,11 +57,16 @@ use std::collections::HashMap;
 /// it [`super::hensel::hensel_lift`] keeps its sparse construction over Q.
 pub const MODULAR_LIFT_MAX_MONOMIALS: usize = 1 << 20;
 
+/// The largest number of residues in one dense array of the lift modulo p (parameter
+/// monomials × F's degree in X): 128 MiB. Above it the lift over Q keeps the sparse
+/// construction and the lift over Z/p declines with an error.
+pub const MODULAR_LIFT_MAX_CELLS: usize = 1 << 24;
+
 /// How many word primes may be rejected (a denominator, a leading coefficient or the
 /// resultant of two images divisible by p) before the lift over Q gives up on primes and
 /// [`super::hensel::hensel_lift`] decides coprimality over Q itself. Each rejection divides
 /// one of finitely many fixed integers, so a good input meets few.
-const MAX_REJECTED_PRIMES: usize = 8;
+pub const MAX_REJECTED_PRIMES: usize = 8;
 
 /// Above this dense key range (`(k + 1)^l`) the monomial index is a hash map, not a table.
 const DENSE_LOOKUP_MAX: u64 = 1 << 22;
@@ -518,13 +523,7 @@ pub fn hensel_lift_zp(
         factors.len() as u64,
     )?;
     let zp = *f.ring();
-    let vars = Vars::new(std::iter::once(x).chain(params.iter().copied()))?;
-    let f = f.with_vars(&vars).map_err(|_| {
-        Error::invalid(format!(
-            "F contains variables other than {x} and the parameters {}",
-            params.join(", ")
-        ))
-    })?;
+    let (vars, f) = super::hensel::in_main_and_params(f, x, params)?;
     let mut images = Vec::with_capacity(factors.len());
     for (i, g) in factors.iter().enumerate() {
         match g.degree() {
@@ -540,6 +539,12 @@ pub fn hensel_lift_zp(
         ))
     })?;
     let n: usize = images.iter().map(|g| g.len() - 1).sum();
+    if mons.count().saturating_mul(n) > MODULAR_LIFT_MAX_CELLS {
+        return Err(Error::invalid(format!(
+            "the Hensel lift modulo p to order {order} needs {} monomials times degree {n} in X, above {MODULAR_LIFT_MAX_CELLS} residues per array",
+            mons.count()
+        )));
+    }
     let mut f0 = vec![0u64; n + 1];
     for (e, c) in f.terms() {
         if u_degree(e) == 0 {
@@ -737,7 +742,8 @@ fn reduce_rational(zp: &Zp, q: &Rational) -> Option<u64> {
 /// parameters is not used (`initial_defect` is zero: the caller knows the defect
 /// `F(X, 0) − ∏ images`).
 ///
-/// `Ok(None)` when the dense arrays would exceed [`MODULAR_LIFT_MAX_MONOMIALS`] or
+/// `Ok(None)` when the dense arrays would exceed [`MODULAR_LIFT_MAX_MONOMIALS`] monomials or
+/// [`MODULAR_LIFT_MAX_CELLS`] residues, or
 /// [`MAX_REJECTED_PRIMES`] primes were rejected (the caller then lifts over Q directly, which
 /// also reports images that are not coprime).
 ///
@@ -754,7 +760,10 @@ pub fn hensel_lift_q_modular(
     let Some(mons) = ParamMonomials::new(vars.len() - 1, order) else {
         return Ok(None);
     };
-    if images.iter().any(|g| g.degree().unwrap_or(0) == 0) {
+    let n: usize = images.iter().map(|g| g.degree().unwrap_or(0)).sum();
+    if images.iter().any(|g| g.degree().unwrap_or(0) == 0)
+        || mons.count().saturating_mul(n) > MODULAR_LIFT_MAX_CELLS
+    {
         return Ok(None);
     }
     // F's part of degree 0 in the parameters is replaced by ∏ Gi⁽⁰⁾ (call it F′): that part
