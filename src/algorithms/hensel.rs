@@ -16,6 +16,11 @@
 //! constant (the paper's C is monic). Cost per step: one product of the r factors truncated at
 //! degree k plus r remainders per u-monomial.
 //!
+//! Over Q with the exact zero test these steps run modulo word primes on dense arrays, and the
+//! result is reconstructed over Q and proven ([`super::hensel_modular`]): the same factors and
+//! step norms, without rational arithmetic. The construction on sparse polynomials below is
+//! the one of every other field, and of the inputs that path declines.
+//!
 //! With a cluster "split at centre c with multiplicity m", X is shifted to X + c and the
 //! initial factors are `X^m` and the quotient of `F(X + c, 0)` by `X^m`; the remainder of that
 //! division (the approximate factorisation's defect) is reported, not lifted: this is the
