@@ -462,7 +462,8 @@ fn rounds_to_exact<F: NumericField + ConvertExact>(
 
 /// T7: the multivariate Hensel lift of F = G·H(·K), each factor monic in x, from the
 /// irreducible factors of F(x, 0, 0) to order k = the total degree of F in the parameters, over
-/// Q (timed with and without the univariate factorisation of the image), MPFR-256 and f64 (the
+/// Q (timed with and without the univariate factorisation of the image), over Z/p for the
+/// largest word prime (checked against the lift over Q reduced modulo p), MPFR-256 and f64 (the
 /// max coefficient error of the lifted factors against the exact ones).
 fn t7(o: &Opts) {
     for name in [
