@@ -45,6 +45,7 @@
 //! Reference for the approach (modular images, reconstruction, proof by a bound): K. O.
 //! Geddes, S. R. Czapor, G. Labahn, *Algorithms for Computer Algebra*, ch. 5–6 (1992).
 
+use super::factor::{bezout_if_coprime, mul_x_mod};
 use super::hensel::HenselLift;
 use crate::domain::{Magnitude, RationalField, Ring, Zp, word_primes};
 use crate::error::{Error, Result};
@@ -289,27 +290,6 @@ fn poly_mul(zp: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
     out
 }
 
-/// `s` with `s·h ≡ 1 (mod g)`, `deg s < deg g`; `None` when `gcd(h, g) ≠ 1` modulo p.
-fn inverse_mod(zp: &Zp, h: &[u64], g: &[u64]) -> Result<Option<Vec<u64>>> {
-    let poly = |c: &[u64]| DensePoly::new(*zp, c.to_vec());
-    let g = poly(g);
-    let (mut r0, mut r1) = (g.clone(), poly(h).div_rem(&g)?.1);
-    let (mut s0, mut s1) = (DensePoly::zero(*zp), DensePoly::constant(*zp, zp.one()));
-    while !r1.is_zero() {
-        let (q, r) = r0.div_rem(&r1)?;
-        let s2 = s0.sub(&q.mul(&s1));
-        r0 = std::mem::replace(&mut r1, r);
-        s0 = std::mem::replace(&mut s1, s2);
-    }
-    if r0.degree() != Some(0) {
-        return Ok(None);
-    }
-    let s = s0.scale(&zp.inv(&r0.leading())).div_rem(&g)?.1;
-    let mut c = s.into_coeffs();
-    c.resize(g.degree().unwrap_or(0), 0);
-    Ok(Some(c))
-}
-
 /// One lift problem modulo p: F's parts of degree 1..k in the parameters (x-polynomials of
 /// length n = deg F in X) and the images.
 struct ModularInput<'a> {
@@ -345,22 +325,22 @@ impl ModularInput<'_> {
                     h = poly_mul(zp, &h, gj);
                 }
             }
-            let Some(mut col) = inverse_mod(zp, &h, gi)? else {
+            // W_i = h^(−1) mod G_i, from s·(h mod G_i) + t·G_i = 1
+            let poly = |c: &[u64]| DensePoly::new(*zp, c.to_vec());
+            let g = poly(gi);
+            let Some((w, _)) = bezout_if_coprime(&poly(&h).div_rem(&g)?.1, &g)? else {
                 return Ok(None);
             };
             let d = gi.len() - 1;
+            let mut col = w.into_coeffs();
+            col.resize(d, 0);
             let lc_inv = zp.inv(&gi[d]);
             let mut m = vec![0u64; d * n];
             for j in 0..n {
                 for (row, c) in col.iter().enumerate() {
                     m[row * n + j] = *c;
                 }
-                // col ← X·col mod G_i
-                let top = zp.mul(&col[d - 1], &lc_inv);
-                for row in (1..d).rev() {
-                    col[row] = zp.sub(&col[row - 1], &zp.mul(&top, &gi[row]));
-                }
-                col[0] = zp.neg(&zp.mul(&top, &gi[0]));
+                mul_x_mod(zp, &mut col, gi, &lc_inv);
             }
             matrices.push(m);
         }
@@ -727,15 +707,6 @@ fn zeros(len: usize) -> Vec<Integer> {
     (0..len).map(|_| Integer::new()).collect()
 }
 
-/// `q mod p`, `None` when p divides the denominator.
-fn reduce_rational(zp: &Zp, q: &Rational) -> Option<u64> {
-    if *q.denom() == 1 {
-        Some(zp.from_integer(q.numer()))
-    } else {
-        zp.from_rational(q)
-    }
-}
-
 /// The Hensel lift over Q by word-size primes (module documentation): the same result as
 /// [`super::hensel::hensel_lift`] over Q, proven. `f` is over `vars = [X, params…]` with a
 /// constant leading coefficient in X (the caller's check); its part of degree 0 in the
@@ -760,10 +731,9 @@ pub fn hensel_lift_q_modular(
     let Some(mons) = ParamMonomials::new(vars.len() - 1, order) else {
         return Ok(None);
     };
-    let n: usize = images.iter().map(|g| g.degree().unwrap_or(0)).sum();
-    if images.iter().any(|g| g.degree().unwrap_or(0) == 0)
-        || mons.count().saturating_mul(n) > MODULAR_LIFT_MAX_CELLS
-    {
+    let degs: Vec<usize> = images.iter().map(|g| g.degree().unwrap_or(0)).collect();
+    let n: usize = degs.iter().sum();
+    if degs.contains(&0) || mons.count().saturating_mul(n) > MODULAR_LIFT_MAX_CELLS {
         return Ok(None);
     }
     // F's part of degree 0 in the parameters is replaced by ∏ Gi⁽⁰⁾ (call it F′): that part
@@ -773,7 +743,6 @@ pub fn hensel_lift_q_modular(
     for g in images {
         prod0 = prod0.mul(g);
     }
-    let degs: Vec<usize> = images.iter().map(|g| g.degree().unwrap_or(0)).collect();
     // the Chinese remaindering of each factor's corrections: acc[i][mono·d_i + j]
     let mut acc: Vec<Vec<Integer>> = degs.iter().map(|&d| zeros(mons.count() * d)).collect();
     let mut modulus = Integer::from(1);
@@ -786,36 +755,34 @@ pub fn hensel_lift_q_modular(
         let f_terms: Option<Vec<u64>> = f
             .terms()
             .filter(|(e, _)| u_degree(e) > 0)
-            .map(|(_, c)| reduce_rational(&zp, c))
+            .map(|(_, c)| zp.from_rational(c))
             .collect();
         let g_images: Option<Vec<Vec<u64>>> = images
             .iter()
             .map(|g| {
-                let c: Option<Vec<u64>> =
-                    g.coeffs().iter().map(|c| reduce_rational(&zp, c)).collect();
+                let c: Option<Vec<u64>> = g.coeffs().iter().map(|c| zp.from_rational(c)).collect();
                 c.filter(|c| c.last() != Some(&0))
             })
             .collect();
-        let (Some(f_terms), Some(g_images)) = (f_terms, g_images) else {
-            rejected += 1;
-            if rejected > MAX_REJECTED_PRIMES {
-                return Ok(None);
-            }
-            continue;
-        };
-        let terms = f
-            .terms()
-            .filter(|(e, _)| u_degree(e) > 0)
-            .map(|(e, _)| e)
-            .zip(f_terms);
-        let input = modular_input(zp, &mons, terms, g_images)?;
         // the first prime's steps are the lift's progress; the others say they repeat them
         let task = if used == 0 {
             "Hensel lift: order"
         } else {
             "Hensel lift: order, modulo another prime"
         };
-        let Some(lift) = input.lift(stop, task)? else {
+        let lift = match (f_terms, g_images) {
+            (Some(f_terms), Some(g_images)) => {
+                let terms = f
+                    .terms()
+                    .filter(|(e, _)| u_degree(e) > 0)
+                    .map(|(e, _)| e)
+                    .zip(f_terms);
+                modular_input(zp, &mons, terms, g_images)?.lift(stop, task)?
+            }
+            _ => None,
+        };
+        // p divides a denominator or a leading coefficient, or the images share a root mod p
+        let Some(lift) = lift else {
             rejected += 1;
             if rejected > MAX_REJECTED_PRIMES {
                 return Ok(None);
@@ -866,7 +833,8 @@ pub fn hensel_lift_q_modular(
         {
             // ∏ Ci ≡ F′ to the order reached, but one side may go beyond it: the first
             // prime's F or factors had lower degrees than over Q (a coefficient ≡ 0 mod p),
-            // so the lift may continue; start again to the full order
+            // so the lift may continue; start again, the next prime lifting to the full
+            // order and deciding again how far the lift goes
             stop = order;
             acc.iter_mut()
                 .for_each(|a| a.iter_mut().for_each(|c| *c = Integer::new()));
@@ -916,7 +884,7 @@ fn agrees_modulo_p(
             if u_degree(e) == 0 {
                 continue;
             }
-            let (Some(mono), Some(v)) = (mons.index_of(&e[1..]), reduce_rational(zp, q)) else {
+            let (Some(mono), Some(v)) = (mons.index_of(&e[1..]), zp.from_rational(q)) else {
                 return false;
             };
             expected[mono * g.len + e[0] as usize] = v;

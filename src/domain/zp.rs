@@ -145,6 +145,10 @@ impl Zp {
 
     /// The image of a rational `n/d`, `None` when p divides the denominator.
     pub fn from_rational(&self, q: &Rational) -> Option<u64> {
+        if *q.denom() == 1 {
+            // no inversion (the common case of integer coefficients)
+            return Some(self.from_integer(q.numer()));
+        }
         let d = self.from_integer(q.denom());
         let inv = self.try_inv(&d).ok()?;
         Some(self.mul(&self.from_integer(q.numer()), &inv))

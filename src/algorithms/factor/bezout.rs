@@ -1,6 +1,6 @@
 //! The extended Euclidean algorithm over an exact field: the Bézout coefficients of two
-//! coprime polynomials, for the Hensel lifts (over Z/p in `hensel_p_adic`, over Q in
-//! `multivariate`).
+//! coprime polynomials, for the Hensel lifts (over Z/p in `hensel_p_adic` and
+//! `algorithms::hensel_modular`, over Q in `multivariate`).
 
 use crate::domain::Field;
 use crate::error::{Error, Result};
@@ -15,6 +15,16 @@ pub(crate) fn bezout<F: Field>(
     a: &DensePoly<F>,
     b: &DensePoly<F>,
 ) -> Result<(DensePoly<F>, DensePoly<F>)> {
+    bezout_if_coprime(a, b)?
+        .ok_or_else(|| Error::internal("Hensel lifting: the factors to lift are not coprime"))
+}
+
+/// As [`bezout`], with `None` when `a` and `b` are not coprime (for callers to whom that is
+/// an answer, not a bug: a prime that makes two images share a root).
+pub(crate) fn bezout_if_coprime<F: Field>(
+    a: &DensePoly<F>,
+    b: &DensePoly<F>,
+) -> Result<Option<(DensePoly<F>, DensePoly<F>)>> {
     let ring = a.ring().clone();
     let (mut r0, mut r1) = (a.clone(), b.clone());
     let (mut s0, mut s1) = (
@@ -34,12 +44,10 @@ pub(crate) fn bezout<F: Field>(
         t0 = std::mem::replace(&mut t1, t2);
     }
     if r0.degree() != Some(0) {
-        return Err(Error::internal(
-            "Hensel lifting: the factors to lift are not coprime",
-        ));
+        return Ok(None);
     }
     let inv = ring.try_inv(&r0.leading())?;
-    Ok((s0.scale(&inv), t0.scale(&inv)))
+    Ok(Some((s0.scale(&inv), t0.scale(&inv))))
 }
 
 #[cfg(test)]

@@ -48,6 +48,17 @@ fn bits_of(e: u64) -> impl Iterator<Item = bool> {
     (0..n).rev().map(move |i| (e >> i) & 1 == 1)
 }
 
+/// `c ← X·c mod g` in place, for `c` of length `deg g` (`lc_inv` = 1/lc(g)): a shift, then the
+/// top coefficient times g subtracted.
+pub(crate) fn mul_x_mod(zp: &Zp, c: &mut [u64], g: &[u64], lc_inv: &u64) {
+    let d = c.len();
+    let top = zp.mul(&c[d - 1], lc_inv);
+    for j in (1..d).rev() {
+        c[j] = zp.sub(&c[j - 1], &zp.mul(&top, &g[j]));
+    }
+    c[0] = zp.neg(&zp.mul(&top, &g[0]));
+}
+
 /// The Frobenius map modulo `f`: `rows[i] = x^{ip} mod f` for `i < deg f`.
 struct Frobenius {
     rows: Vec<PolyP>,
@@ -71,12 +82,7 @@ impl Frobenius {
             for _ in 0..n {
                 rows.push(DensePoly::new(zp, cur.clone()));
                 for _ in 0..p {
-                    // cur ← x·cur mod f: shift, then subtract top·f
-                    let top = cur[n - 1];
-                    for j in (1..n).rev() {
-                        cur[j] = zp.sub(&cur[j - 1], &zp.mul(&top, &fc[j]));
-                    }
-                    cur[0] = zp.neg(&zp.mul(&top, &fc[0]));
+                    mul_x_mod(&zp, &mut cur, fc, &zp.one());
                 }
             }
         } else {

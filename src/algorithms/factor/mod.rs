@@ -39,6 +39,8 @@ mod recombination;
 mod request;
 mod univariate;
 
+pub(crate) use bezout::bezout_if_coprime;
+pub(crate) use cantor_zassenhaus::mul_x_mod;
 pub use multivariate::factor_q;
 pub use number_field::{factor_univariate_number_field, roots_in_number_field};
 pub use request::{FactorOutcome, factor_request};
