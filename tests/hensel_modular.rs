@@ -270,6 +270,29 @@ fn huge_coefficients_need_many_primes() {
 }
 
 #[test]
+fn many_primes_in_parallel_batches_give_the_sparse_lift_on_one_and_two_threads() {
+    // coefficients of 3000 digits: about 160 word primes, lifted in batches of several sizes
+    // (odd ones included) whose Chinese remaindering is a tree of several levels; the result
+    // must not depend on the number of threads
+    let big = Integer::from(Integer::u_pow_u(10, 3000)) + 13;
+    let text = format!("(X - 3)*(X + 5)*(X - 1/2) + {big}*u*X + v^2/{big} - 11*u^3*X^2 + u*v/7");
+    let f = parse_exact(&text).unwrap();
+    let f = f.with_vars(&Vars::new(["X", "u", "v"]).unwrap()).unwrap();
+    let g0 = vec![
+        lin(&Rational::from(3)).mul(&lin(&Rational::from((1, 2)))),
+        lin(&Rational::from(-5)),
+    ];
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| assert_lifts_agree(&f, &["u", "v"], &g0, 4))
+            .unwrap();
+    }
+}
+
+#[test]
 fn a_cluster_split_with_a_defect_matches_the_sparse_lift() {
     // F(X, 0) = (X − 1)^2·(X + 3) + 10^-6: the split at 1 with multiplicity 2 drops the
     // remainder and lifts the rest

@@ -21,8 +21,10 @@
 //! # The lift over Q ([`hensel_lift_q_modular`])
 //! For word primes p not dividing a denominator of F or of the images, nor their leading
 //! coefficients, and for which the images stay coprime, the lift modulo p is the image of
-//! the lift over Q (both are unique). The images of the corrections are combined by Chinese
-//! remaindering (Garner) and each coefficient is recovered by rational reconstruction
+//! the lift over Q (both are unique). The primes after the first are lifted in batches, in
+//! parallel; the images of the corrections are combined by Chinese remaindering (a
+//! subproduct tree per batch, then one step with the primes before it) and each coefficient
+//! is recovered by rational reconstruction
 //! (Wang's half-extended Euclid: `a ≡ n/d (mod M)` with `|n|, d ≤ √(M/2)`). The candidate
 //! `Ci` is then **proven**, not trusted:
 //! - its degree-0 parts are the images themselves and its corrections have degree < `deg Gi⁽⁰⁾`
@@ -50,6 +52,7 @@ use super::hensel::HenselLift;
 use crate::domain::{Magnitude, RationalField, Ring, Zp, word_primes};
 use crate::error::{Error, Result};
 use crate::poly::{DensePoly, MultiPoly, Vars, u_degree};
+use rayon::prelude::*;
 use rug::{Assign, Integer, Rational};
 use std::collections::HashMap;
 
@@ -686,18 +689,191 @@ fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
     a
 }
 
-/// The Chinese remaindering of one coefficient array: `acc ≡ old (mod m)`, `≡ residue (mod
-/// p)` (residues in Montgomery form), in `[0, m·p)`.
-fn crt_accumulate(acc: &mut [Integer], m: &Integer, residues: &[u64], zp: &Zp) {
-    let inv = zp.inv(&zp.from_integer(m));
-    for (h, r) in acc.iter_mut().zip(residues) {
-        if *r == 0 && *h == 0 {
-            continue;
+/// One prime's lift to order `stop`, from F's and the images' residues: `None` when p
+/// divides a denominator or a leading coefficient, or the images share a root modulo p.
+fn lift_modulo(
+    zp: Zp,
+    f: &MultiPoly<RationalField>,
+    images: &[DensePoly<RationalField>],
+    mons: &ParamMonomials,
+    stop: usize,
+    task: &str,
+) -> Result<Option<ModularLift>> {
+    let f_terms: Option<Vec<u64>> = f
+        .terms()
+        .filter(|(e, _)| u_degree(e) > 0)
+        .map(|(_, c)| zp.from_rational(c))
+        .collect();
+    let g_images: Option<Vec<Vec<u64>>> = images
+        .iter()
+        .map(|g| {
+            let c: Option<Vec<u64>> = g.coeffs().iter().map(|c| zp.from_rational(c)).collect();
+            c.filter(|c| c.last() != Some(&0))
+        })
+        .collect();
+    let (Some(f_terms), Some(g_images)) = (f_terms, g_images) else {
+        return Ok(None);
+    };
+    let terms = f
+        .terms()
+        .filter(|(e, _)| u_degree(e) > 0)
+        .map(|(e, _)| e)
+        .zip(f_terms);
+    modular_input(zp, mons, terms, g_images)?.lift(stop, task)
+}
+
+/// Below this many coefficients a Chinese remaindering or a reconstruction stays on the
+/// calling thread (each coefficient costs a few GMP calls; rayon's split costs more).
+const PARALLEL_MIN_COEFFICIENTS: usize = 256;
+
+/// The Chinese remaindering of a batch of lifts modulo distinct primes: per factor, every
+/// coefficient's value in `[0, P)`, with `P` the product of the batch's primes.
+struct Remainders {
+    values: Vec<Vec<Integer>>,
+    modulus: Integer,
+}
+
+/// `a + m1·((b − a)·inv mod m2)`, written to `a`: the value in `[0, m1·m2)` that is ≡ a
+/// (mod m1) and ≡ b (mod m2), for `a` in `[0, m1)`, `b` in `[0, m2)` and `inv = m1⁻¹ mod m2`.
+/// `t` is scratch.
+fn crt_pair(
+    a: &mut Integer,
+    m1: &Integer,
+    b: &Integer,
+    m2: &Integer,
+    inv: &Integer,
+    t: &mut Integer,
+) {
+    t.assign(b - &*a);
+    t.modulo_mut(m2);
+    *t *= inv;
+    t.modulo_mut(m2);
+    *t *= m1;
+    *a += &*t;
+}
+
+/// The Chinese remaindering of the lifts by a subproduct tree: the primes are paired on
+/// machine words (a value below p·q < 2^124), then the pairs' values are paired by
+/// [`crt_pair`], level by level, so that one coefficient costs `O(M(s) log s)` for s primes
+/// instead of the `O(s²)` of adding one prime at a time.
+fn crt_batch(lifts: &[(Zp, ModularLift)]) -> Remainders {
+    // the first level: pairs of primes (p, q) with p⁻¹ mod q in q's Montgomery form
+    let pairs: Vec<(Zp, Option<(Zp, u64)>)> = lifts
+        .chunks(2)
+        .map(|c| {
+            let p = c[0].0;
+            let q = c.get(1).map(|(q, _)| (*q, q.inv(&q.from_u64(p.modulus()))));
+            (p, q)
+        })
+        .collect();
+    let mut levels: Vec<Vec<Integer>> = vec![
+        pairs
+            .iter()
+            .map(|(p, q)| {
+                let m = Integer::from(p.modulus());
+                q.map_or(m.clone(), |(q, _)| m * q.modulus())
+            })
+            .collect(),
+    ];
+    // the higher levels' moduli, and each left modulus's inverse modulo its right neighbour
+    let mut inverses: Vec<Vec<Integer>> = Vec::new();
+    while levels.last().expect("a level").len() > 1 {
+        let below = levels.last().expect("a level");
+        let inv: Vec<Integer> = below
+            .chunks(2)
+            .filter(|c| c.len() == 2)
+            .map(|c| {
+                c[0].clone()
+                    .invert(&c[1])
+                    .expect("products of distinct primes are coprime")
+            })
+            .collect();
+        let next: Vec<Integer> = below
+            .chunks(2)
+            .map(|c| c.iter().fold(Integer::from(1), |m, x| m * x))
+            .collect();
+        inverses.push(inv);
+        levels.push(next);
+    }
+    let value = |i: usize, c: usize, residues: &mut Vec<u64>| -> Integer {
+        residues.clear();
+        residues.extend(lifts.iter().map(|(zp, l)| zp.to_u64(&l.factors[i].data[c])));
+        if residues.iter().all(|r| *r == 0) {
+            return Integer::new();
         }
-        let t = zp.mul(&zp.sub(r, &zp.from_integer(h)), &inv);
-        if t != 0 {
-            *h += Integer::from(m * zp.to_u64(&t));
+        let mut vals: Vec<Integer> = residues
+            .chunks(2)
+            .zip(&pairs)
+            .map(|(r, (p, q))| match (r, q) {
+                ([a, b], Some((q, inv))) => {
+                    let t = q.to_u64(&q.mul(&q.sub(&q.from_u64(*b), &q.from_u64(*a)), inv));
+                    Integer::from(u128::from(*a) + u128::from(p.modulus()) * u128::from(t))
+                }
+                _ => Integer::from(r[0]),
+            })
+            .collect();
+        let mut t = Integer::new();
+        for (level, inv) in levels.iter().zip(&inverses) {
+            let mut next = Vec::with_capacity(vals.len().div_ceil(2));
+            let mut it = vals.into_iter();
+            let mut j = 0;
+            while let Some(mut a) = it.next() {
+                if let Some(b) = it.next() {
+                    crt_pair(
+                        &mut a,
+                        &level[2 * j],
+                        &b,
+                        &level[2 * j + 1],
+                        &inv[j],
+                        &mut t,
+                    );
+                }
+                next.push(a);
+                j += 1;
+            }
+            vals = next;
         }
+        vals.pop().expect("one value at the root")
+    };
+    let values = (0..lifts[0].1.factors.len())
+        .map(|i| {
+            let len = lifts[0].1.factors[i].data.len();
+            (0..len)
+                .into_par_iter()
+                .with_min_len(PARALLEL_MIN_COEFFICIENTS)
+                .map_init(Vec::new, |residues, c| value(i, c, residues))
+                .collect()
+        })
+        .collect();
+    Remainders {
+        values,
+        modulus: levels
+            .pop()
+            .expect("the root")
+            .pop()
+            .expect("the root's modulus"),
+    }
+}
+
+/// `acc ≡ acc (mod m)` and `≡ the batch's values (mod P)`, in `[0, m·P)`.
+fn crt_merge(acc: &mut [Vec<Integer>], m: &Integer, batch: Remainders) {
+    if *m == 1 {
+        acc.iter_mut().zip(batch.values).for_each(|(a, v)| *a = v);
+        return;
+    }
+    let inv = m
+        .clone()
+        .invert(&batch.modulus)
+        .expect("the batch's primes are new");
+    for (a, v) in acc.iter_mut().zip(&batch.values) {
+        a.par_iter_mut()
+            .zip(v)
+            .with_min_len(PARALLEL_MIN_COEFFICIENTS)
+            .for_each_init(Integer::new, |t, (a, v)| {
+                if *a != 0 || *v != 0 {
+                    crt_pair(a, m, v, &batch.modulus, &inv, t);
+                }
+            });
     }
 }
 
@@ -712,6 +888,11 @@ fn zeros(len: usize) -> Vec<Integer> {
 /// constant leading coefficient in X (the caller's check); its part of degree 0 in the
 /// parameters is not used (`initial_defect` is zero: the caller knows the defect
 /// `F(X, 0) − ∏ images`).
+///
+/// The first prime is lifted alone (it finds how far the lift goes); the later ones in
+/// batches, lifted in parallel on rayon's threads: a quarter more primes per batch (at least
+/// one per thread) until the reconstruction succeeds, then as many as the proof still needs.
+/// The result does not depend on the number of threads.
 ///
 /// `Ok(None)` when the dense arrays would exceed [`MODULAR_LIFT_MAX_MONOMIALS`] monomials or
 /// [`MODULAR_LIFT_MAX_CELLS`] residues, or
@@ -743,89 +924,83 @@ pub fn hensel_lift_q_modular(
     for g in images {
         prod0 = prod0.mul(g);
     }
+    let threads = rayon::current_num_threads().max(1);
+    let mut primes = word_primes();
     // the Chinese remaindering of each factor's corrections: acc[i][mono·d_i + j]
     let mut acc: Vec<Vec<Integer>> = degs.iter().map(|&d| zeros(mons.count() * d)).collect();
     let mut modulus = Integer::from(1);
     let mut rejected = 0;
     let mut used = 0usize;
     let mut stop = order;
-    let mut next_attempt = 1;
-    let mut candidate: Option<Vec<MultiPoly<RationalField>>> = None;
-    for zp in word_primes() {
-        let f_terms: Option<Vec<u64>> = f
-            .terms()
-            .filter(|(e, _)| u_degree(e) > 0)
-            .map(|(_, c)| zp.from_rational(c))
-            .collect();
-        let g_images: Option<Vec<Vec<u64>>> = images
-            .iter()
-            .map(|g| {
-                let c: Option<Vec<u64>> = g.coeffs().iter().map(|c| zp.from_rational(c)).collect();
-                c.filter(|c| c.last() != Some(&0))
-            })
-            .collect();
-        // the first prime's steps are the lift's progress; the others say they repeat them
-        let task = if used == 0 {
-            "Hensel lift: order"
+    let mut batch_size = 1;
+    let mut candidate: Option<Vec<Vec<Rational>>> = None;
+    loop {
+        // the first prime finds how far the lift goes; the others lift that far
+        let (size, task) = if used == 0 {
+            (1, "Hensel lift: order")
         } else {
-            "Hensel lift: order, modulo another prime"
+            (batch_size, "Hensel lift: order, modulo another prime")
         };
-        let lift = match (f_terms, g_images) {
-            (Some(f_terms), Some(g_images)) => {
-                let terms = f
-                    .terms()
-                    .filter(|(e, _)| u_degree(e) > 0)
-                    .map(|(e, _)| e)
-                    .zip(f_terms);
-                modular_input(zp, &mons, terms, g_images)?.lift(stop, task)?
-            }
-            _ => None,
+        let batch: Vec<Zp> = primes.by_ref().take(size).collect();
+        let lifts: Vec<Option<ModularLift>> = if size == 1 {
+            vec![lift_modulo(batch[0], f, images, &mons, stop, task)?]
+        } else {
+            batch
+                .par_iter()
+                .map(|zp| lift_modulo(*zp, f, images, &mons, stop, task))
+                .collect::<Result<_>>()?
         };
+        let lifts: Vec<(Zp, ModularLift)> = batch
+            .into_iter()
+            .zip(lifts)
+            .filter_map(|(zp, l)| l.map(|l| (zp, l)))
+            .collect();
         // p divides a denominator or a leading coefficient, or the images share a root mod p
-        let Some(lift) = lift else {
-            rejected += 1;
-            if rejected > MAX_REJECTED_PRIMES {
-                return Ok(None);
-            }
+        rejected += size - lifts.len();
+        if rejected > MAX_REJECTED_PRIMES {
+            return Ok(None);
+        }
+        if lifts.is_empty() {
             continue;
-        };
+        }
         if used == 0 {
-            // the first prime finds how far the lift goes; the others lift that far
-            stop = lift.reached;
+            stop = lifts[0].1.reached;
         }
-        for (a, g) in acc.iter_mut().zip(&lift.factors) {
-            crt_accumulate(a, &modulus, &g.data, &zp);
-        }
-        modulus *= zp.modulus();
-        used += 1;
+        used += lifts.len();
+        let batch = crt_batch(&lifts);
+        drop(lifts);
         if candidate
             .as_ref()
-            .is_some_and(|c| !agrees_modulo_p(c, &lift, &mons, &zp))
+            .is_some_and(|c| !agrees_with_batch(c, &batch))
         {
             candidate = None;
         }
+        let batch_modulus = batch.modulus.clone();
+        crt_merge(&mut acc, &modulus, batch);
+        modulus *= batch_modulus;
         if candidate.is_none() {
-            if used < next_attempt {
-                continue;
-            }
             // the next attempt after a quarter more primes (the reconstruction of every
             // coefficient costs about as much as the lifts; a probe of one coefficient
             // first keeps the failed attempts cheap)
-            next_attempt = used + used.div_ceil(4);
+            batch_size = threads.max(used.div_ceil(4));
             if !probe(&acc, &modulus) {
                 continue;
             }
-            candidate = reconstruct(&acc, &modulus, images, &degs, &mons, vars);
+            candidate = reconstruct(&acc, &modulus, &degs);
         }
         let Some(c) = &candidate else {
             continue;
         };
         // a candidate is kept while every later prime agrees with it, until the primes'
         // product passes the bound
-        if !truncated_identity_is_proven(f, &prod0, c, stop as u64, &modulus) {
+        let bound = identity_bound(f, &prod0, images, c, stop as u64);
+        if modulus <= bound {
+            // each prime is above 2^61: the primes the proof still needs, in one batch
+            let missing = bound.significant_bits() + 1 - modulus.significant_bits();
+            batch_size = (missing as usize).div_ceil(61).max(1);
             continue;
         }
-        let candidate = candidate.take().expect("a candidate");
+        let candidate = factors_of(candidate.take().expect("a candidate"), images, &mons, vars);
         let degree =
             |p: &MultiPoly<RationalField>| p.terms().map(|(e, _)| u_degree(e)).max().unwrap_or(0);
         if stop < order
@@ -840,7 +1015,6 @@ pub fn hensel_lift_q_modular(
                 .for_each(|a| a.iter_mut().for_each(|c| *c = Integer::new()));
             modulus = Integer::from(1);
             used = 0;
-            next_attempt = 1;
             continue;
         }
         let step_norms = step_norms(&candidate, images, &mons, order);
@@ -852,7 +1026,6 @@ pub fn hensel_lift_q_modular(
             vars: vars.clone(),
         }));
     }
-    Ok(None)
 }
 
 /// Whether one coefficient (the last nonzero one: of highest degree in the last factor,
@@ -869,81 +1042,106 @@ fn probe(acc: &[Vec<Integer>], modulus: &Integer) -> bool {
     rational_reconstruction(c, modulus, &bound).is_some()
 }
 
-/// Whether the candidate factors reduce modulo p to the lift modulo p (a denominator
-/// divisible by p is a disagreement: the lift over Q is p-integral for every prime the lift
-/// modulo p accepts).
-fn agrees_modulo_p(
-    candidate: &[MultiPoly<RationalField>],
-    lift: &ModularLift,
-    mons: &ParamMonomials,
-    zp: &Zp,
-) -> bool {
-    candidate.iter().zip(&lift.factors).all(|(c, g)| {
-        let mut expected = vec![0u64; g.data.len()];
-        for (e, q) in c.terms() {
-            if u_degree(e) == 0 {
-                continue;
-            }
-            let (Some(mono), Some(v)) = (mons.index_of(&e[1..]), zp.from_rational(q)) else {
-                return false;
-            };
-            expected[mono * g.len + e[0] as usize] = v;
-        }
-        expected == g.data
+/// Whether the candidate's coefficients (`n/d`, aligned with the accumulated residues) are
+/// congruent to a batch's values modulo its primes: `n ≡ d·v (mod P)`. A denominator
+/// divisible by one of the primes is a disagreement: the lift over Q is p-integral for every
+/// prime the lift modulo p accepts.
+fn agrees_with_batch(candidate: &[Vec<Rational>], batch: &Remainders) -> bool {
+    candidate.iter().zip(&batch.values).all(|(c, v)| {
+        c.par_iter()
+            .zip(v)
+            .with_min_len(PARALLEL_MIN_COEFFICIENTS)
+            .all(|(q, v)| {
+                if *q == 0 {
+                    return *v == 0;
+                }
+                let t = q.numer() - Integer::from(q.denom() * v);
+                t.is_divisible(&batch.modulus)
+            })
     })
 }
 
-/// The rational reconstruction of every accumulated coefficient, as the candidate factors
-/// (degree-0 parts: the images); `None` when a coefficient has no reconstruction yet.
+/// The rational reconstruction of every accumulated coefficient, aligned with them (the
+/// degree-0 parts, the images, are zero here: they are exact); `None` when a coefficient has
+/// no reconstruction yet.
 fn reconstruct(
     acc: &[Vec<Integer>],
     modulus: &Integer,
-    images: &[DensePoly<RationalField>],
     degs: &[usize],
+) -> Option<Vec<Vec<Rational>>> {
+    let bound = Integer::from(modulus >> 1).sqrt();
+    acc.iter()
+        .zip(degs)
+        .map(|(a, &d)| {
+            let parts: Option<Vec<Vec<Rational>>> = a
+                .par_chunks(PARALLEL_MIN_COEFFICIENTS.max(d))
+                .map(|chunk| {
+                    // the lcm of the denominators found so far in this chunk: most
+                    // coefficients are t/den with a small t ≡ c·den, found by one product
+                    // instead of a Euclid
+                    let mut den = Integer::from(1);
+                    let mut scaled = Integer::new();
+                    chunk
+                        .iter()
+                        .map(|c| {
+                            if *c == 0 {
+                                return Some(Rational::new());
+                            }
+                            if let Some(q) =
+                                reconstruct_with_denominator(c, modulus, &bound, &den, &mut scaled)
+                            {
+                                return Some(q);
+                            }
+                            let q = rational_reconstruction(c, modulus, &bound)?;
+                            // the denominators are typically powers of a few factors: the
+                            // lcm stays near the largest
+                            let lcm = Integer::from(den.lcm_ref(q.denom()));
+                            if lcm <= bound {
+                                den = lcm;
+                            }
+                            Some(q)
+                        })
+                        .collect()
+                })
+                .collect();
+            parts.map(|p| p.into_iter().flatten().collect())
+        })
+        .collect()
+}
+
+/// The candidate factors as polynomials: each image (the degree-0 part) and the
+/// reconstructed corrections `coeffs[i][mono·d_i + j]` of `X^j·mono`.
+fn factors_of(
+    coeffs: Vec<Vec<Rational>>,
+    images: &[DensePoly<RationalField>],
     mons: &ParamMonomials,
     vars: &Vars,
-) -> Option<Vec<MultiPoly<RationalField>>> {
-    let bound = Integer::from(modulus >> 1).sqrt();
-    let mut out = Vec::with_capacity(acc.len());
-    // the lcm of the denominators found so far: most coefficients are t/den with a small
-    // t ≡ c·den, found by one product instead of a Euclid
-    let mut den = Integer::from(1);
-    let mut scaled = Integer::new();
-    for (i, a) in acc.iter().enumerate() {
-        let d = degs[i];
-        let mut terms: Vec<(Vec<u32>, Rational)> = Vec::new();
-        for (j, c) in images[i].coeffs().iter().enumerate() {
-            if *c != 0 {
-                let mut e = vec![0u32; mons.params + 1];
-                e[0] = j as u32;
-                terms.push((e, c.clone()));
-            }
-        }
-        for (idx, c) in a.iter().enumerate().skip(d) {
-            if *c == 0 {
-                continue;
-            }
-            let q = match reconstruct_with_denominator(c, modulus, &bound, &den, &mut scaled) {
-                Some(q) => q,
-                None => {
-                    let q = rational_reconstruction(c, modulus, &bound)?;
-                    // the denominators are typically powers of a few factors: the lcm stays
-                    // near the largest
-                    let lcm = Integer::from(den.lcm_ref(q.denom()));
-                    if lcm <= bound {
-                        den = lcm;
-                    }
-                    q
+) -> Vec<MultiPoly<RationalField>> {
+    coeffs
+        .into_iter()
+        .zip(images)
+        .map(|(a, g)| {
+            let d = g.degree().unwrap_or(0);
+            let mut terms: Vec<(Vec<u32>, Rational)> = Vec::new();
+            for (j, c) in g.coeffs().iter().enumerate() {
+                if *c != 0 {
+                    let mut e = vec![0u32; mons.params + 1];
+                    e[0] = j as u32;
+                    terms.push((e, c.clone()));
                 }
-            };
-            let mut e = Vec::with_capacity(mons.params + 1);
-            e.push((idx % d) as u32);
-            e.extend_from_slice(mons.exps(idx / d));
-            terms.push((e, q));
-        }
-        out.push(MultiPoly::from_terms(RationalField, vars.clone(), terms));
-    }
-    Some(out)
+            }
+            for (idx, q) in a.into_iter().enumerate().skip(d) {
+                if q == 0 {
+                    continue;
+                }
+                let mut e = Vec::with_capacity(mons.params + 1);
+                e.push((idx % d) as u32);
+                e.extend_from_slice(mons.exps(idx / d));
+                terms.push((e, q));
+            }
+            MultiPoly::from_terms(RationalField, vars.clone(), terms)
+        })
+        .collect()
 }
 
 /// The reconstruction of `c (mod m)` as `t/den` when the symmetric residue `t` of `c·den` is at
@@ -1026,16 +1224,17 @@ fn scaled(q: &Rational, den: &Integer) -> Integer {
     }
 }
 
-/// The bound of the module documentation: `M > d_F·∏‖Di·Ci‖₁ + (∏Di)·‖d_F·F′‖∞` over F′'s
-/// terms of degree ≤ `order` in the parameters (F′: F with its degree-0 part `prod0`), so
-/// that `∏ Ci ≡ F′` to that order over Q.
-fn truncated_identity_is_proven(
+/// The bound of the module documentation, `d_F·∏‖Di·Ci‖₁ + (∏Di)·‖d_F·F′‖∞` over F′'s terms
+/// of degree ≤ `order` in the parameters (F′: F with its degree-0 part `prod0`; Ci: the
+/// image and the candidate's corrections): a product of primes above it proves that
+/// `∏ Ci ≡ F′` to that order over Q.
+fn identity_bound(
     f: &MultiPoly<RationalField>,
     prod0: &DensePoly<RationalField>,
-    candidate: &[MultiPoly<RationalField>],
+    images: &[DensePoly<RationalField>],
+    candidate: &[Vec<Rational>],
     order: u64,
-    modulus: &Integer,
-) -> bool {
+) -> Integer {
     let kept = || {
         f.terms()
             .filter(move |(e, _)| (1..=order).contains(&u_degree(e)))
@@ -1046,13 +1245,14 @@ fn truncated_identity_is_proven(
     let (f_max, _) = scaled_norms(kept(), &d_f);
     let mut product_norm = d_f;
     let mut dens = Integer::from(1);
-    for c in candidate {
-        let den = common_denominator(c.coeffs().iter());
-        let (_, norm) = scaled_norms(c.coeffs().iter(), &den);
+    for (c, g) in candidate.iter().zip(images) {
+        let coeffs = || g.coeffs().iter().chain(c);
+        let den = common_denominator(coeffs());
+        let (_, norm) = scaled_norms(coeffs(), &den);
         product_norm *= norm;
         dens *= den;
     }
-    *modulus > product_norm + dens * f_max
+    product_norm + dens * f_max
 }
 
 /// `‖ΔF_k‖∞` for k = 1..order from the proven lift: `ΔF_k = Σ_i Gi,k·∏_(j≠i) Gj⁽⁰⁾` (the
