@@ -4,12 +4,20 @@
 //! ```sh
 //! cargo run --release --example hensel_scaling            # default orders
 //! cargo run --release --example hensel_scaling -- f64 10,20,40
+//! cargo run --release --example hensel_scaling -- q 10,20 --json   # one JSON object per line
 //! ```
 //!
-//! Memory is measured by a counting global allocator: the peak of live heap bytes during one
-//! lift (above the live bytes before it) and the number of allocations. GMP and MPFR call
-//! `malloc` themselves, so their limbs are not counted: the figure is exact for f64 and a
-//! lower bound (the vectors and term arrays) for MPFR and Q.
+//! Memory is measured twice:
+//! - by a counting global allocator: the peak of live Rust-heap bytes during one lift (above
+//!   the live bytes before it) and the number of allocations. GMP and MPFR call `malloc`
+//!   themselves, so their limbs are not counted: the figure is exact for f64 and a lower
+//!   bound (the vectors and term arrays) for MPFR and Q;
+//! - on Linux, by the process's peak resident set size during the lift (`VmHWM` of
+//!   `/proc/self/status`, reset through `/proc/self/clear_refs` after the allocator has
+//!   returned its free memory), which counts every allocation, GMP's included, and the
+//!   allocator's own overhead.
+//!
+//! `terms` is the number of terms of the lifted factors.
 
 use hensel_lab::algorithms::hensel::hensel_lift;
 use hensel_lab::domain::{
@@ -42,20 +50,66 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-/// (k, seconds (median of `reps`), peak bytes, allocations)
+/// One measurement of one order.
+struct Row {
+    k: u32,
+    /// The median of the runs, in seconds.
+    seconds: f64,
+    /// The peak of live Rust-heap bytes.
+    peak_heap: usize,
+    allocations: usize,
+    /// The peak resident set size above the one before the lift, in bytes (Linux only).
+    peak_rss: Option<usize>,
+    terms: usize,
+    /// The sum of the factors' degrees in X.
+    x_degree: usize,
+}
+
+/// A field of `/proc/self/status` in bytes (given in kB there).
+fn status_bytes(field: &str) -> Option<usize> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with(field))?;
+    let kb: usize = line[field.len()..]
+        .trim()
+        .trim_end_matches("kB")
+        .trim()
+        .parse()
+        .ok()?;
+    Some(kb * 1024)
+}
+
+/// Returns the allocator's free memory to the system and resets the peak resident set size
+/// to the current one; that size, when the system supports it.
+fn reset_peak_rss() -> Option<usize> {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    {
+        unsafe extern "C" {
+            fn malloc_trim(pad: usize) -> i32;
+        }
+        // SAFETY: glibc's malloc_trim only releases free memory
+        unsafe {
+            malloc_trim(0);
+        }
+    }
+    std::fs::write("/proc/self/clear_refs", "5").ok()?;
+    status_bytes("VmRSS:")
+}
+
 fn measure<F: NumericField + ConvertExact>(
     field: &F,
     base: &MultiPoly<MpfrField>,
     ks: &[u32],
     test: &ZeroTest,
-) -> Vec<(u32, f64, usize, usize)> {
+) -> Vec<Row> {
     let (p, g) = cluster_split_inputs(field, base).unwrap();
+    let x_degree = g.iter().map(|g| g.degree().unwrap_or(0)).sum();
     ks.iter()
         .map(|&k| {
             let mut times = Vec::new();
-            let (mut peak, mut count) = (0, 0);
+            let (mut peak, mut count, mut rss, mut terms) = (0, 0, None, 0);
             let reps = 3;
             for _ in 0..reps {
+                let rss0 = reset_peak_rss();
                 let before = LIVE.load(Ordering::Relaxed);
                 PEAK.store(before, Ordering::Relaxed);
                 let c0 = COUNT.load(Ordering::Relaxed);
@@ -64,25 +118,32 @@ fn measure<F: NumericField + ConvertExact>(
                 times.push(t.elapsed().as_secs_f64());
                 peak = PEAK.load(Ordering::Relaxed) - before;
                 count = COUNT.load(Ordering::Relaxed) - c0;
+                rss = rss0.and_then(|r0| Some(status_bytes("VmHWM:")?.saturating_sub(r0)));
+                terms = lift.factors.iter().map(|f| f.len()).sum();
                 drop(std::hint::black_box(lift));
                 if times[0] > 5.0 {
                     break;
                 }
             }
             times.sort_by(f64::total_cmp);
-            (k, times[times.len() / 2], peak, count)
+            Row {
+                k,
+                seconds: times[times.len() / 2],
+                peak_heap: peak,
+                allocations: count,
+                peak_rss: rss,
+                terms,
+                x_degree,
+            }
         })
         .collect()
 }
 
 /// Least-squares slope of log(t) against log(k).
-fn exponent(
-    rows: &[(u32, f64, usize, usize)],
-    pick: impl Fn(&(u32, f64, usize, usize)) -> f64,
-) -> f64 {
+fn exponent(rows: &[Row], pick: impl Fn(&Row) -> f64) -> f64 {
     let pts: Vec<(f64, f64)> = rows
         .iter()
-        .map(|r| ((r.0 as f64).ln(), pick(r).max(1e-12).ln()))
+        .map(|r| ((r.k as f64).ln(), pick(r).max(1e-12).ln()))
         .collect();
     let n = pts.len() as f64;
     let (sx, sy) = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
@@ -92,25 +153,48 @@ fn exponent(
     num / den
 }
 
-fn report(name: &str, rows: &[(u32, f64, usize, usize)]) {
-    for (k, t, peak, count) in rows {
-        println!(
-            "{name}\tk={k}\t{:.4} s\tpeak {:.1} MiB\t{count} allocations",
-            t,
-            *peak as f64 / (1 << 20) as f64
-        );
+fn report(name: &str, rows: &[Row], json: bool) {
+    let mib = |b: usize| b as f64 / (1 << 20) as f64;
+    for r in rows {
+        if json {
+            let rss = r.peak_rss.map_or("null".to_string(), |b| b.to_string());
+            println!(
+                "{{\"field\": \"{name}\", \"k\": {}, \"seconds\": {:e}, \"peak_heap_bytes\": {}, \"peak_rss_bytes\": {rss}, \"allocations\": {}, \"terms\": {}, \"x_degree\": {}, \"threads\": {}}}",
+                r.k,
+                r.seconds,
+                r.peak_heap,
+                r.allocations,
+                r.terms,
+                r.x_degree,
+                rayon::current_num_threads()
+            );
+        } else {
+            let rss = r
+                .peak_rss
+                .map_or("–".to_string(), |b| format!("{:.1} MiB", mib(b)));
+            println!(
+                "{name}\tk={}\t{:.4} s\tpeak heap {:.1} MiB\tpeak RSS {rss}\t{} allocations\t{} terms",
+                r.k,
+                r.seconds,
+                mib(r.peak_heap),
+                r.allocations,
+                r.terms
+            );
+        }
     }
-    if rows.len() >= 2 {
+    if rows.len() >= 2 && !json {
         println!(
-            "{name}\tfitted exponent: time ~ k^{:.2}, peak memory ~ k^{:.2}",
-            exponent(rows, |r| r.1),
-            exponent(rows, |r| r.2 as f64)
+            "{name}\tfitted exponent: time ~ k^{:.2}, peak heap ~ k^{:.2}",
+            exponent(rows, |r| r.seconds),
+            exponent(rows, |r| r.peak_heap as f64)
         );
     }
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let json = args.iter().any(|a| a == "--json");
+    args.retain(|a| a != "--json");
     let only = args.first().cloned();
     let ks_arg: Option<Vec<u32>> = args
         .get(1)
@@ -122,6 +206,7 @@ fn main() {
         report(
             "f64",
             &measure(&F64Field, &base, &ks, &ZeroTest::rounding(&F64Field, 64.0)),
+            json,
         );
     }
     if run("mpfr256") {
@@ -130,6 +215,7 @@ fn main() {
         report(
             "mpfr256",
             &measure(&m, &base, &ks, &ZeroTest::rounding(&m, 64.0)),
+            json,
         );
     }
     if run("mpfr53") {
@@ -138,10 +224,15 @@ fn main() {
         report(
             "mpfr53",
             &measure(&m, &base, &ks, &ZeroTest::rounding(&m, 64.0)),
+            json,
         );
     }
     if run("q") {
         let ks = ks_arg.unwrap_or(vec![2, 4, 6, 8, 10]);
-        report("q", &measure(&RationalField, &base, &ks, &ZeroTest::EXACT));
+        report(
+            "q",
+            &measure(&RationalField, &base, &ks, &ZeroTest::EXACT),
+            json,
+        );
     }
 }

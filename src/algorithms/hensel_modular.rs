@@ -722,12 +722,26 @@ fn lift_modulo(
     modular_input(zp, mons, terms, g_images)?.lift(stop, task)
 }
 
-/// Below this many coefficients a Chinese remaindering or a reconstruction stays on the
-/// calling thread (each coefficient costs a few GMP calls; rayon's split costs more).
-const PARALLEL_MIN_COEFFICIENTS: usize = 256;
+/// Below this much work (coefficients × limbs of the modulus) a Chinese remaindering, a check
+/// or a reconstruction stays on the calling thread: handing a job to rayon's threads, and
+/// freeing on the caller the integers they allocated, costs more than such a pass (one
+/// prime's lift over Q of the T7 benchmark is a few hundred µs in all).
+const PARALLEL_MIN_WORK: usize = 1 << 16;
+
+/// Whether a pass over `coefficients` integers of about `limbs` limbs each goes to rayon.
+fn in_parallel(coefficients: usize, limbs: usize) -> bool {
+    coefficients.saturating_mul(limbs) >= PARALLEL_MIN_WORK
+}
+
+/// The limbs of an integer (at least one).
+fn limbs(m: &Integer) -> usize {
+    (m.significant_bits() as usize).div_ceil(64).max(1)
+}
 
 /// The Chinese remaindering of a batch of lifts modulo distinct primes: per factor, every
-/// coefficient's value in `[0, P)`, with `P` the product of the batch's primes.
+/// coefficient's value in `[0, P)`, with `P` the product of the batch's primes. One buffer
+/// serves every batch (its integers keep their limbs; fresh arrays of this size would be
+/// page faults on every call).
 struct Remainders {
     values: Vec<Vec<Integer>>,
     modulus: Integer,
@@ -756,7 +770,7 @@ fn crt_pair(
 /// machine words (a value below p·q < 2^124), then the pairs' values are paired by
 /// [`crt_pair`], level by level, so that one coefficient costs `O(M(s) log s)` for s primes
 /// instead of the `O(s²)` of adding one prime at a time.
-fn crt_batch(lifts: &[(Zp, ModularLift)]) -> Remainders {
+fn crt_batch(lifts: &[(Zp, ModularLift)], out: &mut Remainders) {
     // the first level: pairs of primes (p, q) with p⁻¹ mod q in q's Montgomery form
     let pairs: Vec<(Zp, Option<(Zp, u64)>)> = lifts
         .chunks(2)
@@ -795,12 +809,20 @@ fn crt_batch(lifts: &[(Zp, ModularLift)]) -> Remainders {
         inverses.push(inv);
         levels.push(next);
     }
-    let value = |i: usize, c: usize, residues: &mut Vec<u64>| -> Integer {
+    let value = |i: usize, c: usize, residues: &mut Vec<u64>, out: &mut Integer| {
+        // zero is 0 in Montgomery form too; most coefficients of sparse factors are zero
+        if lifts.iter().all(|(_, l)| l.factors[i].data[c] == 0) {
+            if out.cmp0() != std::cmp::Ordering::Equal {
+                out.assign(0);
+            }
+            return;
+        }
+        if let [(zp, l)] = lifts {
+            out.assign(zp.to_u64(&l.factors[i].data[c]));
+            return;
+        }
         residues.clear();
         residues.extend(lifts.iter().map(|(zp, l)| zp.to_u64(&l.factors[i].data[c])));
-        if residues.iter().all(|r| *r == 0) {
-            return Integer::new();
-        }
         let mut vals: Vec<Integer> = residues
             .chunks(2)
             .zip(&pairs)
@@ -833,47 +855,51 @@ fn crt_batch(lifts: &[(Zp, ModularLift)]) -> Remainders {
             }
             vals = next;
         }
-        vals.pop().expect("one value at the root")
+        *out = vals.pop().expect("one value at the root");
     };
-    let values = (0..lifts[0].1.factors.len())
-        .map(|i| {
-            let len = lifts[0].1.factors[i].data.len();
-            (0..len)
-                .into_par_iter()
-                .with_min_len(PARALLEL_MIN_COEFFICIENTS)
-                .map_init(Vec::new, |residues, c| value(i, c, residues))
-                .collect()
-        })
-        .collect();
-    Remainders {
-        values,
-        modulus: levels
-            .pop()
-            .expect("the root")
-            .pop()
-            .expect("the root's modulus"),
+    for (i, v) in out.values.iter_mut().enumerate() {
+        if in_parallel(v.len(), lifts.len()) {
+            v.par_iter_mut()
+                .enumerate()
+                .for_each_init(Vec::new, |residues, (c, out)| value(i, c, residues, out));
+        } else {
+            let mut residues = Vec::new();
+            v.iter_mut()
+                .enumerate()
+                .for_each(|(c, out)| value(i, c, &mut residues, out));
+        }
     }
+    out.modulus = levels
+        .pop()
+        .expect("the root")
+        .pop()
+        .expect("the root's modulus");
 }
 
-/// `acc ≡ acc (mod m)` and `≡ the batch's values (mod P)`, in `[0, m·P)`.
-fn crt_merge(acc: &mut [Vec<Integer>], m: &Integer, batch: Remainders) {
+/// `acc ≡ acc (mod m)` and `≡ the batch's values (mod P)`, in `[0, m·P)` (with `m = 1`, the
+/// batch's values: the buffers are swapped).
+fn crt_merge(acc: &mut Vec<Vec<Integer>>, m: &Integer, batch: &mut Remainders) {
     if *m == 1 {
-        acc.iter_mut().zip(batch.values).for_each(|(a, v)| *a = v);
+        std::mem::swap(acc, &mut batch.values);
         return;
     }
     let inv = m
         .clone()
         .invert(&batch.modulus)
         .expect("the batch's primes are new");
+    let merge = |t: &mut Integer, (a, v): (&mut Integer, &Integer)| {
+        if *a != 0 || *v != 0 {
+            crt_pair(a, m, v, &batch.modulus, &inv, t);
+        }
+    };
+    let size = limbs(m) + limbs(&batch.modulus);
     for (a, v) in acc.iter_mut().zip(&batch.values) {
-        a.par_iter_mut()
-            .zip(v)
-            .with_min_len(PARALLEL_MIN_COEFFICIENTS)
-            .for_each_init(Integer::new, |t, (a, v)| {
-                if *a != 0 || *v != 0 {
-                    crt_pair(a, m, v, &batch.modulus, &inv, t);
-                }
-            });
+        if in_parallel(a.len(), size) {
+            a.par_iter_mut().zip(v).for_each_init(Integer::new, merge);
+        } else {
+            let mut t = Integer::new();
+            a.iter_mut().zip(v).for_each(|x| merge(&mut t, x));
+        }
     }
 }
 
@@ -928,12 +954,16 @@ pub fn hensel_lift_q_modular(
     let mut primes = word_primes();
     // the Chinese remaindering of each factor's corrections: acc[i][mono·d_i + j]
     let mut acc: Vec<Vec<Integer>> = degs.iter().map(|&d| zeros(mons.count() * d)).collect();
+    let mut remainders = Remainders {
+        values: degs.iter().map(|&d| zeros(mons.count() * d)).collect(),
+        modulus: Integer::new(),
+    };
     let mut modulus = Integer::from(1);
     let mut rejected = 0;
     let mut used = 0usize;
     let mut stop = order;
     let mut batch_size = 1;
-    let mut candidate: Option<Vec<Vec<Rational>>> = None;
+    let mut candidate: Option<Vec<Corrections>> = None;
     loop {
         // the first prime finds how far the lift goes; the others lift that far
         let (size, task) = if used == 0 {
@@ -967,17 +997,16 @@ pub fn hensel_lift_q_modular(
             stop = lifts[0].1.reached;
         }
         used += lifts.len();
-        let batch = crt_batch(&lifts);
+        crt_batch(&lifts, &mut remainders);
         drop(lifts);
         if candidate
             .as_ref()
-            .is_some_and(|c| !agrees_with_batch(c, &batch))
+            .is_some_and(|c| !agrees_with_batch(c, &remainders))
         {
             candidate = None;
         }
-        let batch_modulus = batch.modulus.clone();
-        crt_merge(&mut acc, &modulus, batch);
-        modulus *= batch_modulus;
+        crt_merge(&mut acc, &modulus, &mut remainders);
+        modulus *= &remainders.modulus;
         if candidate.is_none() {
             // the next attempt after a quarter more primes (the reconstruction of every
             // coefficient costs about as much as the lifts; a probe of one coefficient
@@ -986,7 +1015,7 @@ pub fn hensel_lift_q_modular(
             if !probe(&acc, &modulus) {
                 continue;
             }
-            candidate = reconstruct(&acc, &modulus, &degs);
+            candidate = reconstruct(&acc, &modulus);
         }
         let Some(c) = &candidate else {
             continue;
@@ -1017,6 +1046,9 @@ pub fn hensel_lift_q_modular(
             used = 0;
             continue;
         }
+        if std::env::var("HL_DEBUG").is_ok() {
+            eprintln!("DEBUG used {used} rejected {rejected}");
+        }
         let step_norms = step_norms(&candidate, images, &mons, order);
         return Ok(Some(HenselLift {
             factors: candidate,
@@ -1042,67 +1074,74 @@ fn probe(acc: &[Vec<Integer>], modulus: &Integer) -> bool {
     rational_reconstruction(c, modulus, &bound).is_some()
 }
 
-/// Whether the candidate's coefficients (`n/d`, aligned with the accumulated residues) are
-/// congruent to a batch's values modulo its primes: `n ≡ d·v (mod P)`. A denominator
-/// divisible by one of the primes is a disagreement: the lift over Q is p-integral for every
-/// prime the lift modulo p accepts.
-fn agrees_with_batch(candidate: &[Vec<Rational>], batch: &Remainders) -> bool {
+/// One candidate factor's reconstructed corrections: `(index, n/d)` for the nonzero
+/// coefficients, in increasing index `mono·d_i + j` (the coefficient of `X^j·mono`) of the
+/// accumulated residues.
+type Corrections = Vec<(usize, Rational)>;
+
+/// Whether the candidate's coefficients are congruent to a batch's values modulo its
+/// primes: `n ≡ d·v (mod P)` where the candidate has `n/d`, and `v = 0` elsewhere. A
+/// denominator divisible by one of the primes is a disagreement: the lift over Q is
+/// p-integral for every prime the lift modulo p accepts.
+fn agrees_with_batch(candidate: &[Corrections], batch: &Remainders) -> bool {
+    let agrees = |(at, q): &(usize, Rational), v: &[Integer]| {
+        let t = q.numer() - Integer::from(q.denom() * &v[*at]);
+        t.is_divisible(&batch.modulus)
+    };
+    let size = limbs(&batch.modulus);
     candidate.iter().zip(&batch.values).all(|(c, v)| {
-        c.par_iter()
-            .zip(v)
-            .with_min_len(PARALLEL_MIN_COEFFICIENTS)
-            .all(|(q, v)| {
-                if *q == 0 {
-                    return *v == 0;
-                }
-                let t = q.numer() - Integer::from(q.denom() * v);
-                t.is_divisible(&batch.modulus)
-            })
+        // no value outside the candidate's support: as many nonzero values as on it
+        let nonzero = v.iter().filter(|x| **x != 0).count();
+        let on_support = c.iter().filter(|(at, _)| v[*at] != 0).count();
+        nonzero == on_support
+            && if in_parallel(c.len(), size) {
+                c.par_iter().all(|e| agrees(e, v))
+            } else {
+                c.iter().all(|e| agrees(e, v))
+            }
     })
 }
 
 /// The rational reconstruction of every accumulated coefficient, aligned with them (the
 /// degree-0 parts, the images, are zero here: they are exact); `None` when a coefficient has
 /// no reconstruction yet.
-fn reconstruct(
-    acc: &[Vec<Integer>],
-    modulus: &Integer,
-    degs: &[usize],
-) -> Option<Vec<Vec<Rational>>> {
+fn reconstruct(acc: &[Vec<Integer>], modulus: &Integer) -> Option<Vec<Corrections>> {
     let bound = Integer::from(modulus >> 1).sqrt();
+    // the lcm of the denominators found so far (in this chunk): most coefficients are t/den
+    // with a small t ≡ c·den, found by one product instead of a Euclid
+    let chunk = |c: &[Integer], start: usize, den: &mut Integer| -> Option<Corrections> {
+        let mut scaled = Integer::new();
+        c.iter()
+            .enumerate()
+            .filter(|(_, c)| **c != 0)
+            .map(|(at, c)| {
+                if let Some(q) = reconstruct_with_denominator(c, modulus, &bound, den, &mut scaled)
+                {
+                    return Some((start + at, q));
+                }
+                let q = rational_reconstruction(c, modulus, &bound)?;
+                // the denominators are typically powers of a few factors: the lcm stays near
+                // the largest
+                let lcm = Integer::from(den.lcm_ref(q.denom()));
+                if lcm <= bound {
+                    *den = lcm;
+                }
+                Some((start + at, q))
+            })
+            .collect()
+    };
+    let mut den = Integer::from(1);
     acc.iter()
-        .zip(degs)
-        .map(|(a, &d)| {
-            let parts: Option<Vec<Vec<Rational>>> = a
-                .par_chunks(PARALLEL_MIN_COEFFICIENTS.max(d))
-                .map(|chunk| {
-                    // the lcm of the denominators found so far in this chunk: most
-                    // coefficients are t/den with a small t ≡ c·den, found by one product
-                    // instead of a Euclid
-                    let mut den = Integer::from(1);
-                    let mut scaled = Integer::new();
-                    chunk
-                        .iter()
-                        .map(|c| {
-                            if *c == 0 {
-                                return Some(Rational::new());
-                            }
-                            if let Some(q) =
-                                reconstruct_with_denominator(c, modulus, &bound, &den, &mut scaled)
-                            {
-                                return Some(q);
-                            }
-                            let q = rational_reconstruction(c, modulus, &bound)?;
-                            // the denominators are typically powers of a few factors: the
-                            // lcm stays near the largest
-                            let lcm = Integer::from(den.lcm_ref(q.denom()));
-                            if lcm <= bound {
-                                den = lcm;
-                            }
-                            Some(q)
-                        })
-                        .collect()
-                })
+        .map(|a| {
+            if !in_parallel(a.len(), limbs(modulus)) {
+                return chunk(a, 0, &mut den);
+            }
+            // a few chunks per thread, each finding its own denominators
+            let size = a.len().div_ceil(4 * rayon::current_num_threads()).max(1);
+            let parts: Option<Vec<Corrections>> = a
+                .par_chunks(size)
+                .enumerate()
+                .map(|(k, c)| chunk(c, k * size, &mut Integer::from(1)))
                 .collect();
             parts.map(|p| p.into_iter().flatten().collect())
         })
@@ -1110,9 +1149,9 @@ fn reconstruct(
 }
 
 /// The candidate factors as polynomials: each image (the degree-0 part) and the
-/// reconstructed corrections `coeffs[i][mono·d_i + j]` of `X^j·mono`.
+/// reconstructed corrections ([`Corrections`]).
 fn factors_of(
-    coeffs: Vec<Vec<Rational>>,
+    coeffs: Vec<Corrections>,
     images: &[DensePoly<RationalField>],
     mons: &ParamMonomials,
     vars: &Vars,
@@ -1130,10 +1169,7 @@ fn factors_of(
                     terms.push((e, c.clone()));
                 }
             }
-            for (idx, q) in a.into_iter().enumerate().skip(d) {
-                if q == 0 {
-                    continue;
-                }
+            for (idx, q) in a {
                 let mut e = Vec::with_capacity(mons.params + 1);
                 e.push((idx % d) as u32);
                 e.extend_from_slice(mons.exps(idx / d));
@@ -1232,7 +1268,7 @@ fn identity_bound(
     f: &MultiPoly<RationalField>,
     prod0: &DensePoly<RationalField>,
     images: &[DensePoly<RationalField>],
-    candidate: &[Vec<Rational>],
+    candidate: &[Corrections],
     order: u64,
 ) -> Integer {
     let kept = || {
@@ -1246,7 +1282,7 @@ fn identity_bound(
     let mut product_norm = d_f;
     let mut dens = Integer::from(1);
     for (c, g) in candidate.iter().zip(images) {
-        let coeffs = || g.coeffs().iter().chain(c);
+        let coeffs = || g.coeffs().iter().chain(c.iter().map(|(_, q)| q));
         let den = common_denominator(coeffs());
         let (_, norm) = scaled_norms(coeffs(), &den);
         product_norm *= norm;
