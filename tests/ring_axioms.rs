@@ -91,6 +91,34 @@ proptest! {
             prop_assert_eq!(f.to_u64(&acc), want);
         }
     }
+
+    /// `Zp::dot` (one reduction per four products) is the sum of the products modulo p,
+    /// computed over the integers, for up to 24 pairs, most of them residues near p − 1 (the
+    /// largest products: a sum of more than four of them would not be reduced correctly).
+    #[test]
+    fn zp_dot_is_the_sum_of_products(
+        pairs in proptest::collection::vec(
+            (any::<u64>(), any::<u64>(), proptest::bool::weighted(0.9)),
+            0..25
+        )
+    ) {
+        for f in [Zp::new(7).unwrap(), Zp::new(1_000_003).unwrap(), word_primes().next().unwrap()] {
+            let p = f.modulus();
+            // elements (Montgomery forms in [0, p)), most of them near p − 1: the largest
+            // products the reduction sees
+            let r: Vec<(u64, u64)> = pairs
+                .iter()
+                .map(|&(a, b, top)| if top { (p - 1 - a % 3, p - 1 - b % 3) } else { (a % p, b % p) })
+                .collect();
+            let want = r.iter().fold(0u128, |s, &(a, b)| {
+                (s + f.to_u64(&a) as u128 * f.to_u64(&b) as u128 % p as u128) % p as u128
+            });
+            let got = f.dot(r.iter().copied());
+            // canonical (below p), as every element must be for comparisons
+            prop_assert!(got < p, "{} is not reduced modulo {}", got, p);
+            prop_assert_eq!(f.to_u64(&got) as u128, want);
+        }
+    }
 }
 
 proptest! {

@@ -274,16 +274,30 @@ impl Graded {
     }
 }
 
-/// `dst += a·b` over Z/p (schoolbook; `dst` is long enough).
+/// `dst += a·b` over Z/p (schoolbook; `dst` is long enough). Dense operands go one
+/// coefficient of the product at a time with [`Zp::dot`] (one reduction per four products);
+/// an `a` with zeros (sparse factors) row by row, skipping them.
 #[inline]
 fn add_product(zp: &Zp, dst: &mut [u64], a: &[u64], b: &[u64]) {
-    for (i, x) in a.iter().enumerate() {
-        if *x == 0 {
-            continue;
+    if a.is_empty() || b.is_empty() {
+        return;
+    }
+    if a.contains(&0) {
+        for (i, x) in a.iter().enumerate() {
+            if *x == 0 {
+                continue;
+            }
+            for (d, y) in dst[i..].iter_mut().zip(b) {
+                *d = zp.add(d, &zp.mul(x, y));
+            }
         }
-        for (d, y) in dst[i..].iter_mut().zip(b) {
-            *d = zp.add(d, &zp.mul(x, y));
-        }
+        return;
+    }
+    for (c, d) in dst[..a.len() + b.len() - 1].iter_mut().enumerate() {
+        let lo = c.saturating_sub(b.len() - 1);
+        let hi = c.min(a.len() - 1);
+        let s = zp.dot((lo..=hi).map(|i| (a[i], b[c - i])));
+        *d = zp.add(d, &s);
     }
 }
 
@@ -431,11 +445,12 @@ impl ModularInput<'_> {
                 corrected.push(mono);
                 for (gi, m) in factors.iter_mut().zip(&matrices) {
                     for (row, o) in gi.poly_mut(mono).iter_mut().enumerate() {
-                        let mut acc = 0u64;
-                        for (c, x) in m[row * n..(row + 1) * n].iter().zip(&delta) {
-                            acc = zp.add(&acc, &zp.mul(c, x));
-                        }
-                        *o = acc;
+                        *o = zp.dot(
+                            m[row * n..(row + 1) * n]
+                                .iter()
+                                .copied()
+                                .zip(delta.iter().copied()),
+                        );
                     }
                 }
             }

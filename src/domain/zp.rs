@@ -90,6 +90,28 @@ impl Zp {
         if u >= self.p { u - self.p } else { u }
     }
 
+    /// `Σ a_i·b_i` over pairs of elements, with one Montgomery reduction per four products
+    /// instead of one per product: four products of residues below `p < 2^62` add up to
+    /// less than `4p² < p·2^64`, which one reduction brings below `2p`.
+    #[inline]
+    pub fn dot(&self, pairs: impl Iterator<Item = (u64, u64)>) -> u64 {
+        let mut acc = 0u64;
+        let mut t: u128 = 0;
+        let mut n = 0;
+        for (a, b) in pairs {
+            t += a as u128 * b as u128;
+            n += 1;
+            if n == 4 {
+                acc = self.add(&acc, &self.redc(t));
+                (t, n) = (0, 0);
+            }
+        }
+        if n > 0 {
+            acc = self.add(&acc, &self.redc(t));
+        }
+        acc
+    }
+
     /// The element with canonical residue `a mod p`.
     #[inline]
     pub fn from_u64(&self, a: u64) -> u64 {
