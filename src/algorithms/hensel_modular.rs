@@ -1061,9 +1061,6 @@ pub fn hensel_lift_q_modular(
             used = 0;
             continue;
         }
-        if std::env::var("HL_DEBUG").is_ok() {
-            eprintln!("DEBUG used {used} rejected {rejected}");
-        }
         let step_norms = step_norms(&candidate, images, &mons, order);
         return Ok(Some(HenselLift {
             factors: candidate,
