@@ -800,7 +800,10 @@ fn crt_batch(lifts: &[(Zp, ModularLift)], out: &mut Remainders) {
             .iter()
             .map(|(p, q)| {
                 let m = Integer::from(p.modulus());
-                q.map_or(m.clone(), |(q, _)| m * q.modulus())
+                match q {
+                    Some((q, _)) => m * q.modulus(),
+                    None => m,
+                }
             })
             .collect(),
     ];
@@ -824,7 +827,10 @@ fn crt_batch(lifts: &[(Zp, ModularLift)], out: &mut Remainders) {
         inverses.push(inv);
         levels.push(next);
     }
-    let value = |i: usize, c: usize, residues: &mut Vec<u64>, out: &mut Integer| {
+    // per thread: the residues of one coefficient, and the tree's values (combined in
+    // place, level by level, so that their limbs are reused from one coefficient to the next)
+    type Scratch = (Vec<u64>, Vec<Integer>, Integer);
+    let value = |i: usize, c: usize, (residues, vals, t): &mut Scratch, out: &mut Integer| {
         // zero is 0 in Montgomery form too; most coefficients of sparse factors are zero
         if lifts.iter().all(|(_, l)| l.factors[i].data[c] == 0) {
             if out.cmp0() != std::cmp::Ordering::Equal {
@@ -838,50 +844,52 @@ fn crt_batch(lifts: &[(Zp, ModularLift)], out: &mut Remainders) {
         }
         residues.clear();
         residues.extend(lifts.iter().map(|(zp, l)| zp.to_u64(&l.factors[i].data[c])));
-        let mut vals: Vec<Integer> = residues
-            .chunks(2)
-            .zip(&pairs)
-            .map(|(r, (p, q))| match (r, q) {
+        vals.resize_with(pairs.len(), Integer::new);
+        for ((r, (p, q)), v) in residues.chunks(2).zip(&pairs).zip(vals.iter_mut()) {
+            match (r, q) {
                 ([a, b], Some((q, inv))) => {
                     let t = q.to_u64(&q.mul(&q.sub(&q.from_u64(*b), &q.from_u64(*a)), inv));
-                    Integer::from(u128::from(*a) + u128::from(p.modulus()) * u128::from(t))
+                    v.assign(u128::from(*a) + u128::from(p.modulus()) * u128::from(t));
                 }
-                _ => Integer::from(r[0]),
-            })
-            .collect();
-        let mut t = Integer::new();
-        for (level, inv) in levels.iter().zip(&inverses) {
-            let mut next = Vec::with_capacity(vals.len().div_ceil(2));
-            let mut it = vals.into_iter();
-            let mut j = 0;
-            while let Some(mut a) = it.next() {
-                if let Some(b) = it.next() {
-                    crt_pair(
-                        &mut a,
-                        &level[2 * j],
-                        &b,
-                        &level[2 * j + 1],
-                        &inv[j],
-                        &mut t,
-                    );
-                }
-                next.push(a);
-                j += 1;
+                _ => v.assign(r[0]),
             }
-            vals = next;
         }
-        *out = vals.pop().expect("one value at the root");
+        // pair j of a level is combined into slot 2j and moved to slot j (the slots between
+        // are already consumed); an odd last value moves up as it is
+        let mut len = pairs.len();
+        for (level, inv) in levels.iter().zip(&inverses) {
+            let half = len / 2;
+            for j in 0..half {
+                let (left, right) = vals.split_at_mut(2 * j + 1);
+                crt_pair(
+                    &mut left[2 * j],
+                    &level[2 * j],
+                    &right[0],
+                    &level[2 * j + 1],
+                    &inv[j],
+                    t,
+                );
+                vals.swap(j, 2 * j);
+            }
+            if len % 2 == 1 {
+                vals.swap(half, len - 1);
+            }
+            len = len.div_ceil(2);
+        }
+        out.assign(&vals[0]);
     };
     for (i, v) in out.values.iter_mut().enumerate() {
         if in_parallel(v.len(), lifts.len()) {
             v.par_iter_mut()
                 .enumerate()
-                .for_each_init(Vec::new, |residues, (c, out)| value(i, c, residues, out));
+                .for_each_init(Scratch::default, |scratch, (c, out)| {
+                    value(i, c, scratch, out)
+                });
         } else {
-            let mut residues = Vec::new();
+            let mut scratch = Scratch::default();
             v.iter_mut()
                 .enumerate()
-                .for_each(|(c, out)| value(i, c, &mut residues, out));
+                .for_each(|(c, out)| value(i, c, &mut scratch, out));
         }
     }
     out.modulus = levels
